@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(BeyondCSe VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+# Everything lands in build/bin and build/lib so the CLI finds plugins beside it.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(BCSE_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/bcse/plugins)
+
+option(BCSE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(BCSE_BUILD_TESTS "Build the tests" ON)
+option(BCSE_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# Parts to build; a developer working on one part can build only that one.
+set(BCSE_COMPONENTS "framework;world;robot;plugins;tools" CACHE STRING "Parts to build")
+
+add_compile_options(-Wall -Wextra)
+if(BCSE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(BcseDeps)
+
+if(BCSE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+# The SDK: header-only part of the public interface.
+add_library(bcse_sdk INTERFACE)
+add_library(BeyondCSe::sdk ALIAS bcse_sdk)
+target_include_directories(bcse_sdk INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(bcse_sdk INTERFACE Eigen3::Eigen)
+
+foreach(part framework world robot plugins tools)
+  if(part IN_LIST BCSE_COMPONENTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
+if(BCSE_BUILD_TESTS AND "framework" IN_LIST BCSE_COMPONENTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
+  add_subdirectory(tests)
+endif()

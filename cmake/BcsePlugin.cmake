@@ -1,0 +1,50 @@
+# bcse_add_plugin(<name> SOURCES <src>... [LIBRARIES <lib>...])
+#
+# Builds a BeyondCSe plugin: an OBJECT library <name>_objects (hidden
+# visibility; link it into unit tests to test the stages statically) and the
+# MODULE <name>.so that the core loads at run time. Exactly one source file must
+# use BCSE_PLUGIN(...). In the BeyondCSe tree the module goes to
+# build/lib/bcse/plugins; elsewhere to the current binary folder (or
+# BCSE_PLUGIN_OUTPUT_DIR when set).
+function(bcse_add_plugin name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  if(NOT ARG_SOURCES)
+    message(FATAL_ERROR "bcse_add_plugin(${name}): no SOURCES")
+  endif()
+  if(TARGET bcse_core)
+    set(core bcse_core)
+  else()
+    set(core BeyondCSe::core)
+  endif()
+  add_library(${name}_objects OBJECT ${ARG_SOURCES})
+  set_target_properties(${name}_objects PROPERTIES
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON POSITION_INDEPENDENT_CODE ON)
+  target_compile_features(${name}_objects PUBLIC cxx_std_20)
+  target_link_libraries(${name}_objects PUBLIC ${core} ${ARG_LIBRARIES})
+
+  add_library(${name} MODULE)
+  target_link_libraries(${name} PRIVATE ${name}_objects)
+  if(BCSE_PLUGIN_OUTPUT_DIR)
+    set(out ${BCSE_PLUGIN_OUTPUT_DIR})
+  else()
+    set(out ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
+  set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${out}
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  # A plugin that misses a symbol must fail to link, not fail at dlopen.
+  if(NOT BCSE_SANITIZE)
+    target_link_options(${name} PRIVATE -Wl,--no-undefined)
+  endif()
+endfunction()
+
+# bcse_add_plugin_test(<test> PLUGIN <name> SOURCES <src>... [LABELS <label>...])
+# A GoogleTest executable that links the plugin's stages statically.
+function(bcse_add_plugin_test test)
+  cmake_parse_arguments(ARG "" "PLUGIN" "SOURCES;LABELS;LIBRARIES" ${ARGN})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  add_executable(${test} ${ARG_SOURCES})
+  target_link_libraries(${test} PRIVATE ${ARG_PLUGIN}_objects ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${test} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()

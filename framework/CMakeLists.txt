@@ -1,0 +1,41 @@
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(bcse_core SHARED
+  src/sdk_types.cpp
+  src/params.cpp
+  src/roles.cpp
+  src/diagnostics.cpp
+  src/registry.cpp
+  src/loader.cpp
+  src/pipeline_parse.cpp
+  src/pipeline_validate.cpp
+  src/pipeline_yaml.cpp
+  src/scheduler.cpp
+  src/run_record.cpp
+  src/value_json.cpp
+)
+add_library(BeyondCSe::core ALIAS bcse_core)
+set_target_properties(bcse_core PROPERTIES OUTPUT_NAME bcse_core VERSION ${PROJECT_VERSION} SOVERSION 0)
+target_include_directories(bcse_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(bcse_core PUBLIC bcse_sdk ${CMAKE_DL_LIBS}
+  PRIVATE yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json)
+target_compile_definitions(bcse_core PRIVATE
+  BCSE_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/bcse/plugins")
+
+install(TARGETS bcse_core bcse_sdk EXPORT BeyondCSeTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/bcse DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/bcse DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT BeyondCSeTargets NAMESPACE BeyondCSe:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/BeyondCSe)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/BeyondCSeConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/BeyondCSeConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/BeyondCSe)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/BeyondCSeConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/BeyondCSeConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/BeyondCSeConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/BcsePlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/BeyondCSe)
+

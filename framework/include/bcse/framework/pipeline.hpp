@@ -1,0 +1,104 @@
+// Pipeline files: stage instances and the episode program, parsed with source
+// positions, merged along `extends:`, then validated against the registry.
+#pragma once
+
+#include "bcse/framework/diagnostics.hpp"
+#include "bcse/framework/registry.hpp"
+#include "bcse/params.hpp"
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bcse {
+
+/// A parameter value as written, before it is checked against the declaration.
+struct RawValue {
+  enum class Kind { Scalar, List, Other } kind = Kind::Scalar;
+  std::string scalar;             ///< Scalar: the text as written
+  bool quoted = false;            ///< Scalar written in quotes: always a string
+  std::vector<RawValue> items;    ///< List
+  Loc loc;
+  std::filesystem::path base_dir; ///< folder of the file that set it (for Path params)
+};
+
+struct StageDecl {
+  std::string name;
+  std::string plugin;
+  Loc loc;         ///< of the instance's key
+  Loc plugin_loc;  ///< of the plugin value
+  std::map<std::string, std::pair<Loc, RawValue>> params;  ///< key position, value
+  // After validation:
+  const StageType* type = nullptr;
+  Params resolved;
+};
+
+struct Binding {
+  std::string port;
+  std::string value;
+  Loc loc;
+  bool implicit = false;  ///< port bound to the value of its own name
+};
+
+struct Condition {
+  std::string value;
+  bool negate = false;  ///< written as "not NAME"
+  Loc loc;
+};
+
+struct Step {
+  enum class Kind { Call, If, Loop } kind = Kind::Call;
+  Loc loc;
+  std::string path;  ///< "program[2].else[0]", stable in records
+  // Call
+  std::string stage, op;
+  Loc stage_loc;
+  std::vector<Binding> in, out;
+  // If / Loop
+  Condition cond;  ///< If: the condition; Loop: `until`
+  std::vector<Step> then_steps, else_steps;  ///< Loop: body in then_steps
+  std::string loop_name;
+  std::int64_t budget = 0;
+  Loc budget_loc;
+};
+
+struct Pipeline {
+  std::filesystem::path file;  ///< the file given by the user
+  std::vector<std::filesystem::path> chain;  ///< that file and what it extends, base last
+  std::string name, description;
+  std::vector<StageDecl> stages;  ///< in order of first declaration
+  std::vector<Step> program;
+  Loc program_loc;
+  std::optional<Condition> success;  ///< result.success
+  std::vector<std::pair<std::string, Loc>> record;  ///< result.record
+  std::vector<std::filesystem::path> plugin_path;  ///< absolute
+  std::map<std::string, std::string> value_types;  ///< after validation: every value's type
+
+  const StageDecl* stage(const std::string& name) const;
+  StageDecl* stage(const std::string& name);
+};
+
+/// `--set stage.param=value` or `--set loop.budget=N` from the command line.
+struct Override {
+  std::string key, value;
+};
+
+/// Parses `file` and every file it extends; applies overrides. Throws LoadError
+/// with every problem found.
+Pipeline parse_pipeline(const std::filesystem::path& file, const std::vector<Override>& overrides = {});
+
+/// Checks a parsed pipeline against the registry and resolves params, port
+/// bindings and value types. Throws LoadError with every problem found.
+void validate_pipeline(Pipeline& p, const Registry& registry);
+
+/// parse + validate.
+Pipeline load_pipeline(const std::filesystem::path& file, const Registry& registry,
+                       const std::vector<Override>& overrides = {});
+
+/// The resolved pipeline in canonical YAML: what `bcse run` records.
+std::string to_yaml(const Pipeline& p);
+
+}  // namespace bcse

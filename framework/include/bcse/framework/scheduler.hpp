@@ -1,0 +1,57 @@
+// Runs a validated pipeline: creates and configures its stages, asks the robot
+// driver for episodes, runs the program once per episode and writes run records.
+#pragma once
+
+#include "bcse/framework/pipeline.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace bcse {
+
+struct RunOptions {
+  std::uint64_t seed = 0;
+  std::string scene;                ///< handed to the driver; empty = its default
+  std::filesystem::path out_dir;    ///< run records go here; empty = none written
+  int max_episodes = 0;             ///< 0 = all
+};
+
+struct StepRecord {
+  std::string path, stage, op;
+  int iteration = 0;   ///< loop iteration (1-based) of the innermost loop, 0 outside loops
+  double millis = 0;
+  bool ok = true;
+  std::string error;
+};
+
+struct EpisodeResult {
+  EpisodeSpec spec;
+  enum class Status { Success, Failed, Error } status = Status::Failed;
+  std::string cause;  ///< for Failed (the success value was false) or Error (a stage threw)
+  std::vector<StepRecord> steps;
+  std::vector<std::string> ground_truth_readers;  ///< instances that read ground truth
+  std::string values_json;  ///< recorded values, as a JSON object
+  double millis = 0;
+};
+
+struct RunSummary {
+  std::vector<EpisodeResult> episodes;
+  int succeeded = 0, failed = 0, errors = 0;
+  std::string results_json;  ///< deterministic: no timings, no paths
+};
+
+/// Thrown when stages cannot be set up (configure threw, no episodes); the
+/// message names the stage, its plugin and the library it came from.
+class SetupError : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Runs every episode. A stage that throws ends its episode (recorded with the
+/// cause); the run goes on with the next one.
+RunSummary run_pipeline(const Pipeline& p, const Registry& registry, const RunOptions& options,
+                        const std::function<void(const EpisodeResult&)>& on_episode = {});
+
+}  // namespace bcse

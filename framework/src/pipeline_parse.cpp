@@ -1,0 +1,492 @@
+// Reads pipeline files into the Pipeline structure, keeping every position.
+#include "bcse/framework/pipeline.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+
+namespace bcse {
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::vector<std::string> kTopKeys = {"bcse", "name", "description", "extends", "plugin_path",
+                                           "stages", "program", "result"};
+const std::vector<std::string> kStageKeys = {"plugin", "params"};
+const std::vector<std::string> kCallKeys = {"call", "in", "out"};
+const std::vector<std::string> kIfKeys = {"if", "then", "else"};
+const std::vector<std::string> kLoopKeys = {"loop", "budget", "until", "do"};
+const std::vector<std::string> kResultKeys = {"success", "record"};
+
+struct StageOverlay {
+  std::string name;
+  Loc loc;
+  std::optional<std::pair<std::string, Loc>> plugin;
+  std::map<std::string, std::pair<Loc, RawValue>> params;
+};
+
+struct FileDoc {
+  fs::path file;
+  std::optional<std::pair<fs::path, Loc>> extends;
+  std::optional<std::string> name, description;
+  std::vector<StageOverlay> stages;
+  std::optional<std::vector<Step>> program;
+  Loc program_loc;
+  std::optional<Condition> success;
+  std::optional<std::vector<std::pair<std::string, Loc>>> record;
+  std::vector<fs::path> plugin_path;
+};
+
+class FileParser {
+ public:
+  FileParser(fs::path file, Diagnostics& diags) : file_(std::move(file)), d_(diags) {}
+
+  FileDoc parse() {
+    FileDoc doc;
+    doc.file = file_;
+    YAML::Node root;
+    try {
+      std::ifstream in(file_);
+      if (!in) {
+        d_.error({file_.string(), 0, 0}, "cannot read pipeline file");
+        return doc;
+      }
+      root = YAML::Load(in);
+    } catch (const YAML::Exception& e) {
+      d_.error({file_.string(), e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
+      return doc;
+    }
+    if (!root.IsMap()) {
+      d_.error(loc(root), "expected a mapping with keys 'stages' and 'program' at the top of a pipeline file");
+      return doc;
+    }
+    for_each_key(root, kTopKeys, "top-level key", [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
+      if (key == "bcse") {
+        if (!v.IsScalar() || v.Scalar() != "1") d_.error(loc(v), "unsupported pipeline format version, expected 1");
+      } else if (key == "name") {
+        if (auto s = scalar(v, "the pipeline's name")) doc.name = *s;
+      } else if (key == "description") {
+        if (auto s = scalar(v, "a description")) doc.description = *s;
+      } else if (key == "extends") {
+        if (auto s = scalar(v, "the path of the pipeline file this one extends"))
+          doc.extends = {(file_.parent_path() / *s).lexically_normal(), loc(v)};
+      } else if (key == "plugin_path") {
+        if (!v.IsSequence()) d_.error(loc(v), "expected a list of folders for 'plugin_path'");
+        else
+          for (const auto& item : v)
+            if (auto s = scalar(item, "a folder"))
+              doc.plugin_path.push_back((file_.parent_path() / *s).lexically_normal());
+      } else if (key == "stages") {
+        parse_stages(v, doc);
+      } else if (key == "program") {
+        doc.program_loc = loc(k);
+        doc.program = parse_steps(v, "program");
+      } else if (key == "result") {
+        parse_result(v, doc);
+      }
+    });
+    return doc;
+  }
+
+ private:
+  Loc loc(const YAML::Node& n) const {
+    auto m = n.Mark();
+    if (m.line < 0) return {file_.string(), 0, 0};
+    return {file_.string(), m.line + 1, m.column + 1};
+  }
+
+  std::optional<std::string> scalar(const YAML::Node& n, const std::string& what) {
+    if (n.IsScalar()) return n.Scalar();
+    d_.error(loc(n), "expected " + what + " (a single value)");
+    return std::nullopt;
+  }
+
+  // Iterates a mapping, reporting unknown and duplicate keys.
+  void for_each_key(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& what,
+                    const std::function<void(const std::string&, const YAML::Node&, const YAML::Node&)>& fn) {
+    std::set<std::string> seen;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const YAML::Node& k = it->first;
+      if (!k.IsScalar()) {
+        d_.error(loc(k), "expected a plain key");
+        continue;
+      }
+      const std::string key = k.Scalar();
+      if (!seen.insert(key).second) {
+        d_.error(loc(k), "duplicate key '" + key + "'");
+        continue;
+      }
+      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        d_.error(loc(k), "unknown " + what + " '" + key + "'" + did_you_mean(key, allowed) + "; expected one of " + list);
+        continue;
+      }
+      fn(key, k, it->second);
+    }
+  }
+
+  RawValue raw(const YAML::Node& v) {
+    RawValue r;
+    r.loc = loc(v);
+    r.base_dir = file_.parent_path();
+    if (v.IsScalar()) {
+      r.kind = RawValue::Kind::Scalar;
+      r.scalar = v.Scalar();
+      r.quoted = v.Tag() == "!";
+    } else if (v.IsSequence()) {
+      r.kind = RawValue::Kind::List;
+      for (const auto& item : v) r.items.push_back(raw(item));
+    } else {
+      r.kind = RawValue::Kind::Other;
+    }
+    return r;
+  }
+
+  void parse_stages(const YAML::Node& v, FileDoc& doc) {
+    if (!v.IsMap()) {
+      d_.error(loc(v), "expected a mapping of stage instance names to {plugin, params}");
+      return;
+    }
+    for_each_key(v, {}, "stage", [&](const std::string& name, const YAML::Node& k, const YAML::Node& body) {
+      StageOverlay st;
+      st.name = name;
+      st.loc = loc(k);
+      if (name.find('.') != std::string::npos) d_.error(loc(k), "stage name '" + name + "' must not contain '.'");
+      if (!body.IsMap()) {
+        d_.error(loc(body), "expected a mapping with 'plugin' and 'params' for stage '" + name + "'");
+        return;
+      }
+      for_each_key(body, kStageKeys, "stage key", [&](const std::string& key, const YAML::Node&, const YAML::Node& val) {
+        if (key == "plugin") {
+          if (auto s = scalar(val, "a plugin type name such as 'reasoner.oracle'")) st.plugin = {{*s, loc(val)}};
+        } else if (key == "params") {
+          if (val.IsNull()) return;
+          if (!val.IsMap()) {
+            d_.error(loc(val), "expected a mapping of param names to values");
+            return;
+          }
+          for_each_key(val, {}, "param", [&](const std::string& pn, const YAML::Node& pk, const YAML::Node& pv) {
+            st.params[pn] = {loc(pk), raw(pv)};
+          });
+        }
+      });
+      doc.stages.push_back(std::move(st));
+    });
+  }
+
+  std::vector<Step> parse_steps(const YAML::Node& v, const std::string& path) {
+    std::vector<Step> steps;
+    if (!v.IsSequence()) {
+      d_.error(loc(v), "expected a list of steps (call, if or loop)");
+      return steps;
+    }
+    for (size_t i = 0; i < v.size(); ++i) {
+      const YAML::Node& n = v[i];
+      std::string p = path + "[" + std::to_string(i) + "]";
+      if (!n.IsMap()) {
+        d_.error(loc(n), "expected a step: a mapping with 'call', 'if' or 'loop'");
+        continue;
+      }
+      if (n["call"]) steps.push_back(parse_call(n, p));
+      else if (n["if"]) steps.push_back(parse_if(n, p));
+      else if (n["loop"]) steps.push_back(parse_loop(n, p));
+      else d_.error(loc(n), "step has no 'call', 'if' or 'loop' key");
+    }
+    return steps;
+  }
+
+  void parse_bindings(const YAML::Node& v, std::vector<Binding>& out) {
+    if (!v.IsMap()) {
+      d_.error(loc(v), "expected a mapping of port names to value names");
+      return;
+    }
+    for_each_key(v, {}, "port", [&](const std::string& port, const YAML::Node& k, const YAML::Node& val) {
+      if (auto s = scalar(val, "a value name")) {
+        if (!valid_value_name(*s)) d_.error(loc(val), "value name '" + *s + "' must be a plain identifier");
+        out.push_back({port, *s, loc(k), false});
+      }
+    });
+  }
+
+  static bool valid_value_name(const std::string& s) {
+    if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
+    for (char c : s)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+    return true;
+  }
+
+  Step parse_call(const YAML::Node& n, const std::string& path) {
+    Step s;
+    s.kind = Step::Kind::Call;
+    s.loc = loc(n);
+    s.path = path;
+    for_each_key(n, kCallKeys, "call key", [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
+      if (key == "call") {
+        auto target = scalar(v, "'stage.op'");
+        if (!target) return;
+        s.stage_loc = loc(v);
+        auto dot = target->find('.');
+        if (dot == std::string::npos || dot == 0 || dot + 1 == target->size()) {
+          d_.error(loc(v), "expected 'stage.op' after 'call', got '" + *target + "'");
+          return;
+        }
+        s.stage = target->substr(0, dot);
+        s.op = target->substr(dot + 1);
+      } else if (key == "in") {
+        parse_bindings(v, s.in);
+      } else if (key == "out") {
+        parse_bindings(v, s.out);
+      }
+    });
+    return s;
+  }
+
+  std::optional<Condition> condition(const YAML::Node& v, const std::string& what) {
+    auto text = scalar(v, what);
+    if (!text) return std::nullopt;
+    Condition c;
+    c.loc = loc(v);
+    std::string t = *text;
+    if (t.rfind("not ", 0) == 0) {
+      c.negate = true;
+      t = t.substr(4);
+      while (!t.empty() && t.front() == ' ') t.erase(t.begin());
+    }
+    if (!valid_value_name(t)) {
+      d_.error(loc(v), "expected the name of a bool value (optionally 'not NAME'), got '" + *text + "'");
+      return std::nullopt;
+    }
+    c.value = t;
+    return c;
+  }
+
+  Step parse_if(const YAML::Node& n, const std::string& path) {
+    Step s;
+    s.kind = Step::Kind::If;
+    s.loc = loc(n);
+    s.path = path;
+    bool has_then = false;
+    for_each_key(n, kIfKeys, "if key", [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
+      if (key == "if") {
+        if (auto c = condition(v, "a bool value name after 'if'")) s.cond = *c;
+      } else if (key == "then") {
+        has_then = true;
+        s.then_steps = parse_steps(v, path + ".then");
+      } else if (key == "else") {
+        s.else_steps = parse_steps(v, path + ".else");
+      }
+    });
+    if (!has_then) d_.error(loc(n), "'if' step has no 'then' list");
+    return s;
+  }
+
+  Step parse_loop(const YAML::Node& n, const std::string& path) {
+    Step s;
+    s.kind = Step::Kind::Loop;
+    s.loc = loc(n);
+    s.path = path;
+    bool has_budget = false, has_until = false, has_do = false;
+    for_each_key(n, kLoopKeys, "loop key", [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
+      if (key == "loop") {
+        if (auto name = scalar(v, "a loop name")) s.loop_name = *name;
+      } else if (key == "budget") {
+        has_budget = true;
+        s.budget_loc = loc(v);
+        std::int64_t b = 0;
+        if (!v.IsScalar() || !YAML::convert<std::int64_t>::decode(v, b)) {
+          d_.error(loc(v), "expected a whole number of iterations for 'budget'");
+        } else if (b < 1) {
+          d_.error(loc(v), "loop budget is " + std::to_string(b) + ", expected at least 1");
+        } else {
+          s.budget = b;
+        }
+      } else if (key == "until") {
+        has_until = true;
+        if (auto c = condition(v, "a bool value name after 'until'")) s.cond = *c;
+      } else if (key == "do") {
+        has_do = true;
+        s.then_steps = parse_steps(v, path + ".do");
+      }
+    });
+    if (!has_budget) d_.error(loc(n), "loop '" + s.loop_name + "' has no 'budget'; every loop needs a bound");
+    if (!has_until) d_.error(loc(n), "loop '" + s.loop_name + "' has no 'until' condition");
+    if (!has_do) d_.error(loc(n), "loop '" + s.loop_name + "' has no 'do' list");
+    return s;
+  }
+
+  void parse_result(const YAML::Node& v, FileDoc& doc) {
+    if (!v.IsMap()) {
+      d_.error(loc(v), "expected a mapping with 'success' and 'record'");
+      return;
+    }
+    for_each_key(v, kResultKeys, "result key", [&](const std::string& key, const YAML::Node&, const YAML::Node& val) {
+      if (key == "success") {
+        if (auto c = condition(val, "a bool value name")) doc.success = c;
+      } else if (key == "record") {
+        std::vector<std::pair<std::string, Loc>> rec;
+        if (!val.IsSequence()) d_.error(loc(val), "expected a list of value names to record");
+        else
+          for (const auto& item : val)
+            if (auto s = scalar(item, "a value name")) rec.emplace_back(*s, loc(item));
+        doc.record = rec;
+      }
+    });
+  }
+
+  fs::path file_;
+  Diagnostics& d_;
+};
+
+void merge(Pipeline& p, FileDoc&& doc, Diagnostics& d) {
+  if (doc.name) p.name = *doc.name;
+  if (doc.description) p.description = *doc.description;
+  for (auto& dir : doc.plugin_path) p.plugin_path.push_back(dir);
+  for (auto& ov : doc.stages) {
+    StageDecl* st = p.stage(ov.name);
+    if (!st) {
+      if (!ov.plugin) {
+        d.error(ov.loc, "stage '" + ov.name + "' has no 'plugin'" +
+                            (p.chain.size() > 1 ? " and is not declared in the file it extends" : ""));
+        continue;
+      }
+      p.stages.push_back(StageDecl{ov.name, ov.plugin->first, ov.loc, ov.plugin->second, {}, nullptr, {}});
+      st = &p.stages.back();
+    } else if (ov.plugin && ov.plugin->first != st->plugin) {
+      // Another plugin: the base's params belonged to the old one.
+      st->plugin = ov.plugin->first;
+      st->plugin_loc = ov.plugin->second;
+      st->params.clear();
+    }
+    for (auto& [k, v] : ov.params) st->params[k] = std::move(v);
+  }
+  if (doc.program) {
+    p.program = std::move(*doc.program);
+    p.program_loc = doc.program_loc;
+  }
+  if (doc.success) p.success = doc.success;
+  if (doc.record) p.record = std::move(*doc.record);
+}
+
+Step* find_loop(std::vector<Step>& steps, const std::string& name) {
+  for (auto& s : steps) {
+    if (s.kind == Step::Kind::Loop && s.loop_name == name) return &s;
+    if (Step* f = find_loop(s.then_steps, name)) return f;
+    if (Step* f = find_loop(s.else_steps, name)) return f;
+  }
+  return nullptr;
+}
+
+void apply_override(Pipeline& p, const Override& o, Diagnostics& d) {
+  Loc where{"--set " + o.key + "=" + o.value, 0, 0};
+  auto dot = o.key.find('.');
+  if (dot == std::string::npos) {
+    d.error(where, "expected 'stage.param=value' or 'loop.budget=N'");
+    return;
+  }
+  std::string head = o.key.substr(0, dot), tail = o.key.substr(dot + 1);
+  if (tail == "budget") {
+    if (Step* loop = find_loop(p.program, head)) {
+      try {
+        std::int64_t b = std::stoll(o.value);
+        if (b < 1 || std::to_string(b) != o.value) throw std::invalid_argument("");
+        loop->budget = b;
+        loop->budget_loc = where;
+      } catch (...) {
+        d.error(where, "expected a whole number of at least 1 for the budget of loop '" + head + "'");
+      }
+      return;
+    }
+  }
+  StageDecl* st = p.stage(head);
+  if (!st) {
+    std::vector<std::string> names;
+    for (const auto& s : p.stages) names.push_back(s.name);
+    d.error(where, "no stage or loop named '" + head + "'" + did_you_mean(head, names));
+    return;
+  }
+  RawValue r;
+  r.loc = where;
+  r.base_dir = fs::current_path();
+  try {
+    YAML::Node n = YAML::Load(o.value);
+    if (n.IsSequence()) {
+      r.kind = RawValue::Kind::List;
+      for (const auto& item : n) {
+        RawValue e = r;
+        e.kind = RawValue::Kind::Scalar;
+        e.scalar = item.IsScalar() ? item.Scalar() : "";
+        r.items.push_back(e);
+      }
+    } else {
+      r.scalar = o.value;
+    }
+  } catch (const YAML::Exception&) {
+    r.scalar = o.value;
+  }
+  st->params[tail] = {where, r};
+}
+
+}  // namespace
+
+const StageDecl* Pipeline::stage(const std::string& n) const {
+  for (const auto& s : stages)
+    if (s.name == n) return &s;
+  return nullptr;
+}
+StageDecl* Pipeline::stage(const std::string& n) {
+  for (auto& s : stages)
+    if (s.name == n) return &s;
+  return nullptr;
+}
+
+Pipeline parse_pipeline(const fs::path& file, const std::vector<Override>& overrides) {
+  Diagnostics d;
+  Pipeline p;
+  p.file = file;
+  // Collect the chain child-first, then merge base-first.
+  std::vector<FileDoc> docs;
+  fs::path current = file;
+  std::optional<Loc> from;
+  while (true) {
+    std::error_code ec;
+    fs::path canon = fs::weakly_canonical(current, ec);
+    bool cycle = false;
+    for (const auto& prev : p.chain)
+      if (fs::weakly_canonical(prev, ec) == canon) cycle = true;
+    if (cycle) {
+      std::string chain;
+      for (const auto& c : p.chain) chain += c.string() + " -> ";
+      d.error(*from, "'extends' cycle: " + chain + current.string());
+      break;
+    }
+    if (!fs::exists(current, ec)) {
+      d.error(from ? *from : Loc{current.string(), 0, 0},
+              from ? "extended file '" + current.string() + "' does not exist" : "pipeline file does not exist");
+      break;
+    }
+    p.chain.push_back(current);
+    FileParser fp(current, d);
+    docs.push_back(fp.parse());
+    if (!docs.back().extends) break;
+    from = docs.back().extends->second;
+    current = docs.back().extends->first;
+  }
+  for (auto it = docs.rbegin(); it != docs.rend(); ++it) merge(p, std::move(*it), d);
+  if (d.empty() && p.program.empty())
+    d.error({file.string(), 1, 1}, "pipeline has no 'program' (its own or one it extends)");
+  for (const auto& o : overrides) apply_override(p, o, d);
+  if (!d.empty()) throw LoadError(std::move(d));
+  return p;
+}
+
+Pipeline load_pipeline(const fs::path& file, const Registry& registry, const std::vector<Override>& overrides) {
+  Pipeline p = parse_pipeline(file, overrides);
+  validate_pipeline(p, registry);
+  return p;
+}
+
+}  // namespace bcse

@@ -1,0 +1,108 @@
+// The resolved pipeline written back as one self-contained YAML file.
+#include "bcse/framework/pipeline.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+namespace bcse {
+
+namespace {
+
+void emit_param(YAML::Emitter& e, const ParamValue& v) {
+  std::visit(
+      [&](const auto& x) {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, std::vector<double>>) {
+          e << YAML::Flow << YAML::BeginSeq;
+          for (double d : x) e << d;
+          e << YAML::EndSeq;
+        } else {
+          e << x;
+        }
+      },
+      v);
+}
+
+void emit_bindings(YAML::Emitter& e, const char* key, const std::vector<Binding>& bs) {
+  bool any = false;
+  for (const auto& b : bs) any |= !b.implicit;
+  if (!any) return;
+  e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
+  for (const auto& b : bs)
+    if (!b.implicit) e << YAML::Key << b.port << YAML::Value << b.value;
+  e << YAML::EndMap;
+}
+
+std::string cond(const Condition& c) { return (c.negate ? "not " : "") + c.value; }
+
+void emit_steps(YAML::Emitter& e, const std::vector<Step>& steps) {
+  e << YAML::BeginSeq;
+  for (const auto& s : steps) {
+    e << YAML::BeginMap;
+    switch (s.kind) {
+      case Step::Kind::Call:
+        e << YAML::Key << "call" << YAML::Value << s.stage + "." + s.op;
+        emit_bindings(e, "in", s.in);
+        emit_bindings(e, "out", s.out);
+        break;
+      case Step::Kind::If:
+        e << YAML::Key << "if" << YAML::Value << cond(s.cond);
+        e << YAML::Key << "then" << YAML::Value;
+        emit_steps(e, s.then_steps);
+        if (!s.else_steps.empty()) {
+          e << YAML::Key << "else" << YAML::Value;
+          emit_steps(e, s.else_steps);
+        }
+        break;
+      case Step::Kind::Loop:
+        e << YAML::Key << "loop" << YAML::Value << s.loop_name;
+        e << YAML::Key << "budget" << YAML::Value << s.budget;
+        e << YAML::Key << "until" << YAML::Value << cond(s.cond);
+        e << YAML::Key << "do" << YAML::Value;
+        emit_steps(e, s.then_steps);
+        break;
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+}
+
+}  // namespace
+
+std::string to_yaml(const Pipeline& p) {
+  YAML::Emitter e;
+  e << YAML::BeginMap;
+  e << YAML::Key << "bcse" << YAML::Value << 1;
+  if (!p.name.empty()) e << YAML::Key << "name" << YAML::Value << p.name;
+  if (!p.description.empty()) e << YAML::Key << "description" << YAML::Value << p.description;
+  e << YAML::Key << "stages" << YAML::Value << YAML::BeginMap;
+  for (const auto& st : p.stages) {
+    e << YAML::Key << st.name << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "plugin" << YAML::Value << st.plugin;
+    if (!st.resolved.values().empty()) {
+      e << YAML::Key << "params" << YAML::Value << YAML::BeginMap;
+      for (const auto& [k, v] : st.resolved.values()) {
+        e << YAML::Key << k << YAML::Value;
+        emit_param(e, v);
+      }
+      e << YAML::EndMap;
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap;
+  e << YAML::Key << "program" << YAML::Value;
+  emit_steps(e, p.program);
+  if (p.success) {
+    e << YAML::Key << "result" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "success" << YAML::Value << cond(*p.success);
+    if (!p.record.empty()) {
+      e << YAML::Key << "record" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (const auto& [n, l] : p.record) e << n;
+      e << YAML::EndSeq;
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+}  // namespace bcse

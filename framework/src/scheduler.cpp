@@ -1,0 +1,261 @@
+#include "bcse/framework/scheduler.hpp"
+
+#include "bcse/ground_truth.hpp"
+#include "bcse/roles/robot_driver.hpp"
+#include "run_record.hpp"
+#include "value_json.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <set>
+
+namespace bcse {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+std::uint64_t fnv1a(std::string_view s, std::uint64_t h = 1469598103934665603ull) {
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+std::uint64_t splitmix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+struct Episode;
+
+class StageContext : public Context {
+ public:
+  StageContext(std::string name, std::uint64_t run_seed) : name_(std::move(name)), run_seed_(run_seed) {}
+  const std::string& instance_name() const override { return name_; }
+  std::uint64_t seed() const override { return splitmix(fnv1a(name_, run_seed_ ^ splitmix(episode_index_ + 1))); }
+  void log(LogLevel level, std::string_view msg) const override {
+    auto lv = level == LogLevel::Debug  ? spdlog::level::debug
+              : level == LogLevel::Info ? spdlog::level::info
+              : level == LogLevel::Warn ? spdlog::level::warn
+                                        : spdlog::level::err;
+    spdlog::log(lv, "[{}] {}", name_, msg);
+  }
+  fs::path output_dir() const override { return out_dir_; }
+  const GroundTruth* ground_truth() override {
+    const GroundTruth* gt = driver_ ? driver_->ground_truth() : nullptr;
+    if (gt && gt_readers_) gt_readers_->insert(name_);
+    return gt;
+  }
+  RobotDriver* robot() override { return driver_; }
+
+  void begin(int episode_index, fs::path out, std::set<std::string>* readers) {
+    episode_index_ = static_cast<std::uint64_t>(episode_index);
+    out_dir_ = std::move(out);
+    gt_readers_ = readers;
+  }
+  void set_driver(RobotDriver* d) { driver_ = d; }
+
+ private:
+  std::string name_;
+  std::uint64_t run_seed_;
+  std::uint64_t episode_index_ = 0;
+  fs::path out_dir_;
+  std::set<std::string>* gt_readers_ = nullptr;
+  RobotDriver* driver_ = nullptr;
+};
+
+struct Instance {
+  const StageDecl* decl;
+  std::unique_ptr<Stage> stage;
+  std::unique_ptr<StageContext> ctx;
+};
+
+class StepIo : public Io {
+ public:
+  StepIo(const Step& s, std::map<std::string, Value>& values) : step_(s), values_(values) {}
+  const Value* input(std::string_view port) const override {
+    for (const auto& b : step_.in)
+      if (b.port == port) {
+        auto it = values_.find(b.value);
+        return it == values_.end() ? nullptr : &it->second;
+      }
+    return nullptr;
+  }
+  void output(std::string_view port, Value v) override {
+    for (const auto& b : step_.out)
+      if (b.port == port) {
+        written_.insert(std::string(port));
+        pending_[b.value] = std::move(v);
+        return;
+      }
+    throw std::logic_error("stage wrote unknown output port '" + std::string(port) + "'");
+  }
+  // Outputs become visible only when the step succeeded and wrote them all.
+  void commit(const std::string& where) {
+    for (const auto& b : step_.out)
+      if (!written_.count(b.port)) throw std::logic_error(where + " did not write its output '" + b.port + "'");
+    for (auto& [k, v] : pending_) values_[k] = std::move(v);
+  }
+
+ private:
+  const Step& step_;
+  std::map<std::string, Value>& values_;
+  std::map<std::string, Value> pending_;
+  std::set<std::string> written_;
+};
+
+struct StepFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Interpreter {
+ public:
+  Interpreter(std::map<std::string, Instance>& inst, EpisodeResult& result) : inst_(inst), result_(result) {}
+  std::map<std::string, Value> values;
+
+  void exec(const std::vector<Step>& steps, int iteration) {
+    for (const auto& s : steps) {
+      switch (s.kind) {
+        case Step::Kind::Call: call(s, iteration); break;
+        case Step::Kind::If: exec(truth(s.cond) ? s.then_steps : s.else_steps, iteration); break;
+        case Step::Kind::Loop:
+          for (std::int64_t i = 1; i <= s.budget; ++i) {
+            exec(s.then_steps, static_cast<int>(i));
+            if (truth(s.cond)) break;
+          }
+          break;
+      }
+    }
+  }
+
+  bool truth(const Condition& c) const {
+    auto it = values.find(c.value);
+    if (it == values.end()) throw StepFailure("condition value '" + c.value + "' was never written");
+    return it->second.as<bool>() != c.negate;
+  }
+
+ private:
+  void call(const Step& s, int iteration) {
+    Instance& in = inst_.at(s.stage);
+    StepRecord rec{s.path, s.stage, s.op, iteration, 0, true, ""};
+    StepIo io(s, values);
+    auto start = Clock::now();
+    try {
+      in.stage->run(s.op, io, *in.ctx);
+      io.commit(s.stage + "." + s.op);
+    } catch (const std::exception& e) {
+      rec.ok = false;
+      rec.error = e.what();
+    } catch (...) {
+      rec.ok = false;
+      rec.error = "non-standard exception";
+    }
+    rec.millis = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    result_.steps.push_back(rec);
+    if (!rec.ok) throw StepFailure(s.path + " (" + s.stage + "." + s.op + "): " + rec.error);
+  }
+
+  std::map<std::string, Instance>& inst_;
+  EpisodeResult& result_;
+};
+
+std::string library_of(const StageDecl& d) {
+  const PluginLibrary* lib = d.type->library;
+  return lib ? (lib->path.empty() ? lib->name : lib->path.string()) : "(static)";
+}
+
+}  // namespace
+
+RunSummary run_pipeline(const Pipeline& p, const Registry& registry, const RunOptions& opt,
+                        const std::function<void(const EpisodeResult&)>& on_episode) {
+  (void)registry;
+  std::map<std::string, Instance> inst;
+  RobotDriver* driver = nullptr;
+  std::string driver_name;
+  for (const auto& d : p.stages) {
+    if (!d.type) throw SetupError("stage '" + d.name + "' was not validated");
+    Instance i{&d, nullptr, std::make_unique<StageContext>(d.name, opt.seed)};
+    std::set<std::string> no_readers;
+    i.ctx->begin(0, opt.out_dir, &no_readers);
+    try {
+      i.stage = d.type->factory();
+      i.stage->configure(d.resolved, *i.ctx);
+    } catch (const std::exception& e) {
+      throw SetupError("stage '" + d.name + "' (plugin '" + d.plugin + "' from " + library_of(d) +
+                       "): configure failed: " + e.what());
+    }
+    if (d.type->spec.role == "robot_driver") {
+      driver = dynamic_cast<RobotDriver*>(i.stage.get());
+      driver_name = d.name;
+    }
+    inst.emplace(d.name, std::move(i));
+  }
+  for (auto& [n, i] : inst) i.ctx->set_driver(driver);
+
+  std::vector<EpisodeSpec> episodes;
+  if (driver) {
+    try {
+      episodes = driver->episodes(opt.scene, *inst.at(driver_name).ctx);
+    } catch (const std::exception& e) {
+      throw SetupError("robot driver '" + driver_name + "' cannot list episodes of '" +
+                       (opt.scene.empty() ? std::string("its default scene") : opt.scene) + "': " + e.what());
+    }
+    if (episodes.empty()) throw SetupError("robot driver '" + driver_name + "' offers no episodes");
+  } else {
+    if (!opt.scene.empty()) throw SetupError("--scene given, but the pipeline has no robot driver stage to load it");
+    episodes.push_back(EpisodeSpec{});
+  }
+  if (opt.max_episodes > 0 && static_cast<int>(episodes.size()) > opt.max_episodes) episodes.resize(opt.max_episodes);
+
+  RunSummary summary;
+  for (size_t k = 0; k < episodes.size(); ++k) {
+    EpisodeResult r;
+    r.spec = episodes[k];
+    r.spec.index = static_cast<int>(k);
+    std::set<std::string> readers;
+    fs::path ep_dir = opt.out_dir.empty() ? fs::path() : opt.out_dir / ("episode-" + std::to_string(k));
+    if (!ep_dir.empty()) fs::create_directories(ep_dir);
+    auto t0 = Clock::now();
+    Interpreter interp(inst, r);
+    try {
+      for (auto& [n, i] : inst) i.ctx->begin(static_cast<int>(k), ep_dir, &readers);
+      r.spec.seed = splitmix(opt.seed ^ splitmix(k + 1));
+      for (auto& [n, i] : inst) {
+        try {
+          i.stage->reset(r.spec, *i.ctx);
+        } catch (const std::exception& e) {
+          throw StepFailure("reset of stage '" + n + "': " + e.what());
+        }
+      }
+      interp.values["instruction"] = Value::make(r.spec.instruction);
+      interp.exec(p.program, 0);
+      bool ok = interp.truth(*p.success);
+      r.status = ok ? EpisodeResult::Status::Success : EpisodeResult::Status::Failed;
+      if (!ok) r.cause = "'" + std::string(p.success->negate ? "not " : "") + p.success->value + "' is false";
+    } catch (const std::exception& e) {
+      r.status = EpisodeResult::Status::Error;
+      r.cause = e.what();
+    }
+    r.millis = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    r.ground_truth_readers.assign(readers.begin(), readers.end());
+    nlohmann::json vals = nlohmann::json::object();
+    for (const auto& [name, loc] : p.record) {
+      auto it = interp.values.find(name);
+      vals[name] = it == interp.values.end() ? nlohmann::json() : value_to_json(it->second);
+    }
+    r.values_json = vals.dump();
+    switch (r.status) {
+      case EpisodeResult::Status::Success: ++summary.succeeded; break;
+      case EpisodeResult::Status::Failed: ++summary.failed; break;
+      case EpisodeResult::Status::Error: ++summary.errors; break;
+    }
+    if (on_episode) on_episode(r);
+    summary.episodes.push_back(std::move(r));
+  }
+  summary.results_json = results_json(p, opt, summary);
+  if (!opt.out_dir.empty()) write_run_record(p, registry, opt, summary);
+  return summary;
+}
+
+}  // namespace bcse

@@ -1,0 +1,33 @@
+// The one door to simulation ground truth. Metrics and oracle stages use it;
+// every use is recorded in the run record (see Context::ground_truth).
+#pragma once
+
+#include "bcse/export.hpp"
+#include "bcse/types.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bcse {
+
+class BCSE_API GroundTruth {
+ public:
+  virtual ~GroundTruth();
+  /// The true event log of the history video.
+  virtual EventRecord events() const = 0;
+  /// The query's target, "object" or "object.part".
+  virtual std::string target() const = 0;
+  /// The target's annotated oriented box in the robot base frame.
+  virtual OrientedBox3 target_box() const = 0;
+  /// Instance id of an object or part in the masks, or 0 if unknown.
+  virtual int mask_id(const std::string& object_or_part) const = 0;
+  /// Instance (objects) and part masks of a frame rendered by this episode,
+  /// identified by its stamp; nullopt if that frame is not known.
+  virtual std::optional<MaskImage> instance_mask(double stamp) const = 0;
+  virtual std::optional<MaskImage> part_mask(double stamp) const = 0;
+  /// What the last grasp lifted ("object", "object.part" or empty).
+  virtual std::string grasped() const = 0;
+};
+
+}  // namespace bcse
