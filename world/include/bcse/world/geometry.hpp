@@ -1,0 +1,44 @@
+// Shapes of the simulated world: primitives (render and collision) and triangle meshes.
+#pragma once
+
+#include <bcse/types.hpp>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace bcse::world {
+
+/// Indexed triangle mesh in some local frame (metres).
+struct TriangleMesh {
+  std::vector<Eigen::Vector3f> vertices;
+  std::vector<Eigen::Vector3i> triangles;
+
+  void append(const TriangleMesh& other, const Pose& T = Pose::Identity());
+  std::size_t size() const { return triangles.size(); }
+};
+
+/// Kinds of primitive. Cylinders, capsules and tubes have their axis along local z.
+enum class PrimitiveKind { Box, Cylinder, Sphere, Capsule, Tube, Mesh };
+
+/// One solid piece of a part, placed in its body's frame.
+struct Primitive {
+  PrimitiveKind kind = PrimitiveKind::Box;
+  Vec3 extents = Vec3::Zero();  ///< Box: full side lengths
+  double radius = 0;            ///< Cylinder, Sphere, Capsule; Tube: outer radius
+  double height = 0;            ///< Cylinder, Tube: full height; Capsule: total length incl. caps
+  double thickness = 0;         ///< Tube: wall thickness (open at +z, closed at -z by a floor of this thickness)
+  std::shared_ptr<const TriangleMesh> mesh;  ///< Mesh: vertices already scaled
+  Pose local = Pose::Identity();             ///< primitive frame in the body frame
+};
+
+/// Triangles of a primitive, in the body frame. `segments` sets the tessellation of round shapes.
+TriangleMesh tessellate(const Primitive& p, int segments = 32);
+
+/// Axis-aligned bounds of a primitive's corners in the body frame (exact for meshes).
+Eigen::AlignedBox3d bounds(const Primitive& p);
+
+}  // namespace bcse::world

@@ -1,0 +1,69 @@
+// CPU ray-cast camera (Embree): colour, metric depth, instance and part masks.
+#pragma once
+
+#include <bcse/types.hpp>
+#include <bcse/world/scene.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace bcse::world {
+
+/// Depth sensor effects and what to render. Noise and holes can each be switched off.
+struct RenderOptions {
+  bool shadows = true;
+  bool depth_noise = true;
+  bool depth_holes = true;
+  /// Holes where the surface is seen at a grazing angle: |cos(view, normal)| below this.
+  double grazing_cos = 0.12;
+  /// Axial noise sigma = noise_k * z^2 (D435-like: 0.08 px subpixel, 50 mm baseline, ~385 px focal).
+  double noise_k = 0.0042;
+  /// Depth is quantised to this step (D435 depth unit 1 mm); 0 disables.
+  double depth_step = 0.001;
+  std::uint64_t seed = 0;         ///< noise seed
+  std::uint64_t frame_index = 0;  ///< mixed into the noise, so frames differ but replay identically
+};
+
+struct RenderResult {
+  ColorImage color;      ///< RGB8
+  DepthImage depth;      ///< metres along the optical axis, 0 = invalid
+  MaskImage instance;    ///< Scene::instance_id, 0 = nothing hit
+  MaskImage part;        ///< Scene::part_id, 0 = nothing hit
+};
+
+/// Renders a scene's bodies plus any extra bodies (for example a robot arm) from any camera pose.
+/// Not thread-safe: one render at a time (it uses all cores itself).
+class Renderer {
+ public:
+  /// Builds the geometry of every scene body (at its initial pose) and of the hand-and-arm proxy
+  /// (hidden until placed).
+  explicit Renderer(const Scene& scene);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Number of render bodies: scene bodies first, then the hand proxy pieces, then added bodies.
+  std::size_t body_count() const;
+  void set_pose(std::size_t body, const Pose& T_base_body);
+  void set_visible(std::size_t body, bool visible);
+
+  /// Adds a body of the caller (e.g. a robot link) with the given mask ids; returns its index.
+  std::size_t add_body(const std::vector<Part>& parts, std::uint16_t instance_id, std::uint16_t part_id,
+                       const Pose& T_base_body = Pose::Identity());
+
+  /// Hand-and-arm proxy of the scripted person: palm at `T_base_hand` (fingers along -z),
+  /// arm from `shoulder` through an elbow to the wrist. Hidden again with show_hand(false).
+  void set_hand(const Pose& T_base_hand, const Vec3& shoulder, double opening = 0.08);
+  void show_hand(bool visible);
+
+  RenderResult render(const Pose& T_base_camera, const CameraIntrinsics& K, const RenderOptions& options = {});
+  /// Triangles in the current scene (for benchmarks).
+  std::size_t triangle_count() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace bcse::world

@@ -1,0 +1,169 @@
+// The scripted person: each event is reach, grasp, lift, carry, lower, release, retreat, rendered at a
+// fixed frame rate; released objects settle under Bullet.
+#include "placement.hpp"
+
+#include <bcse/world/world.hpp>
+
+#include <cmath>
+#include <functional>
+
+namespace bcse::world {
+
+namespace {
+
+double smooth(double s) { return s * s * (3 - 2 * s); }
+
+Pose hand_at(const Vec3& p, double yaw) {
+  Pose T = Pose::Identity();
+  T.linear() = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
+  T.translation() = p;
+  return T;
+}
+
+Pose interpolate(const Pose& a, const Pose& b, double s) {
+  Pose T = Pose::Identity();
+  T.linear() = Eigen::Quaterniond(a.linear()).slerp(s, Eigen::Quaterniond(b.linear())).toRotationMatrix();
+  T.translation() = (1 - s) * a.translation() + s * b.translation();
+  return T;
+}
+
+}  // namespace
+
+History World::play_history(const HistoryOptions& opt) {
+  History h;
+  const double fps = opt.fps > 0 ? opt.fps : scene_.fps;
+  const double dt = 1.0 / fps;
+  h.video.fps = fps;
+  const double speed = opt.speed > 0 ? opt.speed : 1.0;
+  auto frames_for = [&](double seconds) { return std::max(1, static_cast<int>(std::lround(seconds / speed * fps))); };
+
+  bool hand_visible = false;
+  Pose hand = Pose::Identity();
+  Vec3 shoulder = Vec3::Zero();
+  int current_event = -1;
+
+  auto emit = [&]() {
+    sync_renderer();
+    if (hand_visible) renderer_->set_hand(hand, shoulder);
+    else renderer_->show_hand(false);
+    RenderOptions ro = opt.render;
+    ro.frame_index = h.video.frames.size();
+    RenderResult r = renderer_->render(scene_.T_base_camera, scene_.intrinsics, ro);
+    auto f = std::make_shared<RgbdFrame>();
+    f->stamp = static_cast<double>(h.video.frames.size()) * dt;
+    f->color = std::move(r.color);
+    f->depth = std::move(r.depth);
+    f->intrinsics = scene_.intrinsics;
+    f->T_base_camera = scene_.T_base_camera;
+    FrameTruth t;
+    t.stamp = f->stamp;
+    t.poses = poses();
+    t.event = current_event;
+    t.hand_visible = hand_visible;
+    t.T_base_hand = hand;
+    if (opt.keep_masks) {
+      t.instance = std::move(r.instance);
+      t.part = std::move(r.part);
+    }
+    h.video.frames.push_back(std::move(f));
+    h.truth.push_back(std::move(t));
+  };
+  auto now = [&]() { return static_cast<double>(h.video.frames.size()) * dt; };
+
+  for (int i = 0, n = frames_for(opt.still_before * speed); i < n; ++i) emit();
+
+  // The person stands across the table, facing the robot.
+  const Body& table = scene_.bodies.at(0);
+  const double far_x = physics_->pose(0).translation().x() + 0.5 * table.local_bounds().sizes().x();
+
+  for (std::size_t ei = 0; ei < scene_.events.size(); ++ei) {
+    const EventSpec& ev = scene_.events[ei];
+    const int obj = scene_.find(ev.object);
+    const int other = ev.other.empty() ? -1 : scene_.find(ev.other);
+    const Body& body = scene_.bodies.at(obj);
+    current_event = static_cast<int>(ei);
+    Event logged{ev.action, ev.object, ev.other, now(), 0};
+
+    const Pose P0 = physics_->pose(obj);
+    const Eigen::AlignedBox3d box0 = detail::world_bounds(body, P0);
+    const double yaw = std::atan2(P0.linear()(1, 0), P0.linear()(0, 0));
+    const Vec3 grasp(box0.center().x(), box0.center().y(), box0.max().z() + 0.003);
+    shoulder = Vec3(far_x + 0.25, 0.6 * grasp.y(), 0.45);
+
+    // Destination of the object.
+    physics_->hold(obj);
+    const Mat3 R0 = P0.linear();
+    const Mat3 Rz = Eigen::AngleAxisd(ev.yaw_deg * M_PI / 180.0, Vec3::UnitZ()).toRotationMatrix();
+    Pose Pd;
+    if (ev.action == "put_into") {
+      const Vec3 c = detail::world_bounds(scene_.bodies[other], physics_->pose(other)).center();
+      Pd = detail::resting_pose(*physics_, body, Rz * R0, c.x(), c.y(), detail::Footprint::Centre, 0.004);
+    } else if (ev.action == "cover") {
+      const Vec3 c = detail::world_bounds(scene_.bodies[other], physics_->pose(other)).center();
+      const Mat3 flip = Eigen::AngleAxisd(M_PI, Vec3::UnitX()).toRotationMatrix();
+      Pd = detail::resting_pose(*physics_, body, Rz * flip * R0, c.x(), c.y(), detail::Footprint::Corners, 0.003);
+    } else {
+      Pd = detail::resting_pose(*physics_, body, Rz * R0, ev.to->x(), ev.to->y(), detail::Footprint::CentreAndCorners,
+                                ev.action == "move" ? 0.002 : 0.004);
+    }
+    // Carry above everything else so the path is free.
+    double top = 0;
+    for (std::size_t b = 0; b < scene_.bodies.size(); ++b)
+      if (static_cast<int>(b) != obj && b != 0)
+        top = std::max(top, detail::world_bounds(scene_.bodies[b], physics_->pose(static_cast<int>(b))).max().z());
+    const double lift_dz = ev.action == "move" ? 0.015 : std::max(0.06, top + 0.04 - box0.min().z());
+
+    // While carrying, the object follows key poses and the hand sits on top of it.
+    auto hand_on = [&](const Pose& O) {
+      const Eigen::AlignedBox3d b = detail::world_bounds(body, O);
+      return hand_at(Vec3(b.center().x(), b.center().y(), b.max().z() + 0.003), yaw);
+    };
+    Pose O_lift = P0;
+    O_lift.translation().z() += lift_dz;
+    Pose O_above = Pd;
+    O_above.translation().z() = std::max(Pd.translation().z(), P0.translation().z()) + lift_dz;
+    const Pose H_grasp = hand_at(grasp, yaw);
+    const Pose H_rest = hand_at(Vec3(far_x + 0.05, 0.6 * grasp.y(), 0.3), yaw);
+    Pose H_pre = H_grasp;
+    H_pre.translation().z() += 0.1;
+
+    auto move_hand = [&](const Pose& from, const Pose& to, double seconds) {
+      const int n = frames_for(seconds);
+      for (int k = 1; k <= n; ++k) {
+        hand = interpolate(from, to, smooth(static_cast<double>(k) / n));
+        physics_->step(dt);
+        emit();
+      }
+    };
+    auto carry = [&](const Pose& from, const Pose& to, double seconds) {
+      const int n = frames_for(seconds);
+      for (int k = 1; k <= n; ++k) {
+        const Pose O = interpolate(from, to, smooth(static_cast<double>(k) / n));
+        physics_->set_pose(obj, O);
+        hand = hand_on(O);
+        physics_->step(dt);
+        emit();
+      }
+    };
+    hand_visible = true;
+    move_hand(H_rest, H_pre, 0.5);
+    move_hand(H_pre, H_grasp, 0.25);
+    carry(P0, O_lift, 0.3);
+    carry(O_lift, O_above, 0.6);
+    carry(O_above, Pd, 0.3);
+    physics_->release(obj, Pd);
+    Pose H_up = hand;
+    H_up.translation().z() += 0.08;
+    move_hand(hand, H_up, 0.2);
+    move_hand(H_up, H_rest, 0.35);
+    hand_visible = false;
+    physics_->settle(3.0);  // anything still moving comes to rest before the next event
+    logged.t_end = now();
+    h.events.push_back(logged);
+    current_event = -1;
+  }
+  for (int i = 0, n = frames_for(opt.still_after * speed); i < n; ++i) emit();
+  return h;
+}
+
+}  // namespace bcse::world

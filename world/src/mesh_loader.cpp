@@ -1,0 +1,36 @@
+#include "mesh_loader.hpp"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <stdexcept>
+
+namespace bcse::world::detail {
+
+std::shared_ptr<TriangleMesh> load_mesh_file(const std::filesystem::path& path, const Vec3& scale) {
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                                              aiProcess_PreTransformVertices);
+  if (!scene || !scene->mRootNode) throw std::runtime_error(importer.GetErrorString());
+  auto mesh = std::make_shared<TriangleMesh>();
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* am = scene->mMeshes[m];
+    const int base = static_cast<int>(mesh->vertices.size());
+    for (unsigned i = 0; i < am->mNumVertices; ++i) {
+      const aiVector3D& v = am->mVertices[i];
+      mesh->vertices.emplace_back(static_cast<float>(v.x * scale.x()), static_cast<float>(v.y * scale.y()),
+                                  static_cast<float>(v.z * scale.z()));
+    }
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+      const aiFace& face = am->mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines left by triangulation
+      mesh->triangles.emplace_back(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
+                                   base + static_cast<int>(face.mIndices[2]));
+    }
+  }
+  if (mesh->triangles.empty()) throw std::runtime_error("no triangles in the file");
+  return mesh;
+}
+
+}  // namespace bcse::world::detail

@@ -1,0 +1,217 @@
+// Bullet rigid bodies of a scene. Fixed 1/240 s steps on one thread, so results are repeatable.
+#include <bcse/world/physics.hpp>
+
+#include <BulletCollision/CollisionShapes/btTriangleMesh.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+namespace bcse::world {
+
+namespace {
+
+constexpr double kStep = 1.0 / 240.0;
+
+btTransform to_bt(const Pose& T) {
+  const Eigen::Quaterniond q(T.linear());
+  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()),
+                     btVector3(T.translation().x(), T.translation().y(), T.translation().z()));
+}
+
+Pose from_bt(const btTransform& t) {
+  const btQuaternion q = t.getRotation();
+  Pose T = Pose::Identity();
+  T.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
+  T.translation() = Vec3(t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z());
+  return T;
+}
+
+}  // namespace
+
+struct PhysicsWorld::Impl {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btTriangleMesh>> meshes;
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+  std::vector<bool> held;
+  std::vector<bool> dynamic;
+
+  btCollisionShape* keep(btCollisionShape* s, double margin) {
+    s->setMargin(static_cast<btScalar>(margin));
+    shapes.emplace_back(s);
+    return s;
+  }
+
+  void add_primitive(btCompoundShape& c, const Primitive& p, bool is_static) {
+    const btTransform T = to_bt(p.local);
+    switch (p.kind) {
+      case PrimitiveKind::Box:
+        c.addChildShape(T, keep(new btBoxShape(btVector3(0.5 * p.extents.x(), 0.5 * p.extents.y(), 0.5 * p.extents.z())), 0.002));
+        break;
+      case PrimitiveKind::Cylinder:
+        c.addChildShape(T, keep(new btCylinderShapeZ(btVector3(p.radius, p.radius, 0.5 * p.height)), 0.002));
+        break;
+      case PrimitiveKind::Sphere:
+        c.addChildShape(T, keep(new btSphereShape(p.radius), 0.002));
+        break;
+      case PrimitiveKind::Capsule:
+        c.addChildShape(T, keep(new btCapsuleShapeZ(p.radius, std::max(1e-4, p.height - 2 * p.radius)), 0.002));
+        break;
+      case PrimitiveKind::Tube: {
+        // Floor disc plus 16 wall staves: an open cup Bullet can hold things in.
+        const double h = p.height, t = p.thickness, rmid = p.radius - 0.5 * t;
+        btTransform floor(btQuaternion::getIdentity(), btVector3(0, 0, -0.5 * h + 0.5 * t));
+        c.addChildShape(T * floor, keep(new btCylinderShapeZ(btVector3(p.radius, p.radius, 0.5 * t)), 0.001));
+        const int n = 16;
+        const double w = 2 * p.radius * std::tan(std::numbers::pi / n);
+        for (int i = 0; i < n; ++i) {
+          const double a = 2 * std::numbers::pi * i / n;
+          btTransform s(btQuaternion(btVector3(0, 0, 1), a), btVector3(rmid * std::cos(a), rmid * std::sin(a), 0));
+          c.addChildShape(T * s, keep(new btBoxShape(btVector3(0.5 * t, 0.5 * w, 0.5 * h)), 0.001));
+        }
+        break;
+      }
+      case PrimitiveKind::Mesh: {
+        if (!p.mesh) break;
+        if (is_static) {
+          auto tm = std::make_unique<btTriangleMesh>();
+          for (const auto& tri : p.mesh->triangles) {
+            const auto& a = p.mesh->vertices[tri[0]];
+            const auto& b = p.mesh->vertices[tri[1]];
+            const auto& d = p.mesh->vertices[tri[2]];
+            tm->addTriangle(btVector3(a.x(), a.y(), a.z()), btVector3(b.x(), b.y(), b.z()), btVector3(d.x(), d.y(), d.z()));
+          }
+          c.addChildShape(T, keep(new btBvhTriangleMeshShape(tm.get(), true), 0.001));
+          meshes.push_back(std::move(tm));
+        } else {
+          auto* hull = new btConvexHullShape();
+          for (const auto& v : p.mesh->vertices) hull->addPoint(btVector3(v.x(), v.y(), v.z()), false);
+          hull->recalcLocalAabb();
+          hull->optimizeConvexHull();
+          c.addChildShape(T, keep(hull, 0.001));
+        }
+        break;
+      }
+    }
+  }
+};
+
+PhysicsWorld::PhysicsWorld(const Scene& scene) : impl_(std::make_unique<Impl>()) {
+  Impl& im = *impl_;
+  im.world.setGravity(btVector3(0, 0, -9.81));
+  im.world.getSolverInfo().m_numIterations = 20;
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    const Body& b = scene.bodies[i];
+    const bool is_static = b.kind != BodyKind::Object;
+    auto* compound = new btCompoundShape();
+    im.shapes.emplace_back(compound);
+    for (const auto& part : b.parts)
+      for (const auto& p : part.primitives) im.add_primitive(*compound, p, is_static);
+    const double mass = is_static ? 0.0 : b.mass;
+    btVector3 inertia(0, 0, 0);
+    if (!is_static) compound->calculateLocalInertia(mass, inertia);
+    btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, compound, inertia);
+    info.m_startWorldTransform = to_bt(b.pose);
+    info.m_friction = b.friction;
+    info.m_rollingFriction = 0.002;
+    info.m_spinningFriction = 0.002;
+    info.m_restitution = 0.0;
+    info.m_linearDamping = 0.05;
+    info.m_angularDamping = 0.2;
+    auto body = std::make_unique<btRigidBody>(info);
+    body->setUserIndex(static_cast<int>(i));
+    if (!is_static) body->setCcdMotionThreshold(0.005), body->setCcdSweptSphereRadius(0.004);
+    im.world.addRigidBody(body.get());
+    im.bodies.push_back(std::move(body));
+    im.held.push_back(false);
+    im.dynamic.push_back(!is_static);
+  }
+}
+
+PhysicsWorld::~PhysicsWorld() {
+  for (std::size_t i = 0; i < impl_->bodies.size(); ++i)
+    if (!impl_->held[i]) impl_->world.removeRigidBody(impl_->bodies[i].get());
+}
+
+void PhysicsWorld::step(double dt) {
+  const int n = static_cast<int>(std::lround(dt / kStep));
+  for (int i = 0; i < n; ++i) impl_->world.stepSimulation(static_cast<btScalar>(kStep), 0, static_cast<btScalar>(kStep));
+}
+
+bool PhysicsWorld::at_rest() const {
+  for (std::size_t i = 0; i < impl_->bodies.size(); ++i) {
+    if (!impl_->dynamic[i] || impl_->held[i]) continue;
+    const btRigidBody& b = *impl_->bodies[i];
+    if (!b.isActive()) continue;
+    if (b.getLinearVelocity().length() > 0.004 || b.getAngularVelocity().length() > 0.05) return false;
+  }
+  return true;
+}
+
+double PhysicsWorld::settle(double max_time) {
+  double t = 0;
+  int calm = 0;
+  while (t < max_time && calm < 12) {
+    step(kStep);
+    t += kStep;
+    calm = at_rest() ? calm + 1 : 0;
+  }
+  return t;
+}
+
+Pose PhysicsWorld::pose(int body) const { return from_bt(impl_->bodies.at(body)->getWorldTransform()); }
+
+void PhysicsWorld::set_pose(int body, const Pose& T) {
+  btRigidBody& b = *impl_->bodies.at(body);
+  b.setWorldTransform(to_bt(T));
+  b.setInterpolationWorldTransform(b.getWorldTransform());
+  b.setLinearVelocity(btVector3(0, 0, 0));
+  b.setAngularVelocity(btVector3(0, 0, 0));
+  b.clearForces();
+  if (impl_->dynamic[body]) b.activate(true);
+  if (!impl_->held[body]) impl_->world.updateSingleAabb(&b);
+}
+
+void PhysicsWorld::hold(int body) {
+  if (impl_->held.at(body)) return;
+  impl_->world.removeRigidBody(impl_->bodies[body].get());
+  impl_->held[body] = true;
+}
+
+void PhysicsWorld::release(int body, const Pose& T) {
+  if (impl_->held.at(body)) {
+    impl_->held[body] = false;
+    impl_->world.addRigidBody(impl_->bodies[body].get());
+  }
+  set_pose(body, T);
+  // Wake neighbours: a placement may land on a sleeping body.
+  for (std::size_t i = 0; i < impl_->bodies.size(); ++i)
+    if (impl_->dynamic[i] && !impl_->held[i]) impl_->bodies[i]->activate(true);
+}
+
+bool PhysicsWorld::held(int body) const { return impl_->held.at(body); }
+
+std::optional<RayHit> PhysicsWorld::ray_test(const Vec3& from, const Vec3& to) const {
+  const btVector3 a(from.x(), from.y(), from.z()), b(to.x(), to.y(), to.z());
+  btCollisionWorld::ClosestRayResultCallback cb(a, b);
+  impl_->world.rayTest(a, b, cb);
+  if (!cb.hasHit()) return std::nullopt;
+  RayHit h;
+  h.point = Vec3(cb.m_hitPointWorld.x(), cb.m_hitPointWorld.y(), cb.m_hitPointWorld.z());
+  h.normal = Vec3(cb.m_hitNormalWorld.x(), cb.m_hitNormalWorld.y(), cb.m_hitNormalWorld.z());
+  h.body = cb.m_collisionObject ? cb.m_collisionObject->getUserIndex() : -1;
+  return h;
+}
+
+void* PhysicsWorld::bullet_world() { return &impl_->world; }
+
+}  // namespace bcse::world

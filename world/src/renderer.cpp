@@ -1,0 +1,365 @@
+// Embree ray caster: 4x4 pixel packets (rtcIntersect16), TBB over 8-row bands.
+// Each body is an Embree instance of its own scene, so moving a body only changes a transform.
+#include "texture.hpp"
+
+#include <bcse/world/renderer.hpp>
+
+#include <embree3/rtcore.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace bcse::world {
+
+namespace {
+
+struct PartGeom {
+  std::vector<Eigen::Vector3f> v;
+  std::vector<Eigen::Vector3i> t;
+  std::vector<Eigen::Vector3f> n;  // unit face normals, local frame
+  Material material;
+  std::uint16_t part_id = 0;
+};
+
+struct RBody {
+  RTCScene scene = nullptr;
+  RTCGeometry instance = nullptr;
+  std::vector<PartGeom> parts;
+  std::uint16_t instance_id = 0;
+  Eigen::Affine3d T = Eigen::Affine3d::Identity();
+  Eigen::Matrix3f R = Eigen::Matrix3f::Identity();  // linear part
+  Eigen::Matrix3f N = Eigen::Matrix3f::Identity();  // normal matrix (inverse transpose)
+  Eigen::Affine3f Tf = Eigen::Affine3f::Identity();
+  bool visible = true;
+};
+
+// Counter-based hash -> uniform in (0,1): noise does not depend on thread order.
+double uniform(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
+  std::uint64_t z = a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull ^ c * 0x94D049BB133111EBull;
+  z ^= z >> 30;
+  z *= 0xBF58476D1CE4E5B9ull;
+  z ^= z >> 27;
+  z *= 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return (static_cast<double>(z >> 11) + 0.5) / 9007199254740992.0;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  RTCDevice device = nullptr;
+  RTCScene top = nullptr;
+  std::vector<RBody> bodies;
+  std::vector<Light> lights;
+  std::size_t hand_first = 0;  // palm, forearm, upper arm
+  bool dirty = true;
+  std::size_t triangles = 0;
+
+  ~Impl() {
+    for (auto& b : bodies) {
+      if (b.instance) rtcReleaseGeometry(b.instance);
+      if (b.scene) rtcReleaseScene(b.scene);
+    }
+    if (top) rtcReleaseScene(top);
+    if (device) rtcReleaseDevice(device);
+  }
+
+  std::size_t add(const std::vector<Part>& parts, std::uint16_t instance_id, const std::vector<std::uint16_t>& part_ids,
+                  int segments) {
+    RBody b;
+    b.instance_id = instance_id;
+    b.scene = rtcNewScene(device);
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      PartGeom g;
+      TriangleMesh m;
+      for (const auto& p : parts[i].primitives) m.append(tessellate(p, segments));
+      g.v = m.vertices;
+      g.t = m.triangles;
+      for (const auto& t : g.t) {
+        Eigen::Vector3f n = (g.v[t[1]] - g.v[t[0]]).cross(g.v[t[2]] - g.v[t[0]]);
+        const float len = n.norm();
+        g.n.push_back(len > 0 ? Eigen::Vector3f(n / len) : Eigen::Vector3f::UnitZ());
+      }
+      g.material = parts[i].material;
+      g.part_id = part_ids[i];
+      RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+      auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                             3 * sizeof(float), std::max<std::size_t>(1, g.v.size())));
+      auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                3 * sizeof(unsigned), std::max<std::size_t>(1, g.t.size())));
+      for (std::size_t k = 0; k < g.v.size(); ++k)
+        for (int c = 0; c < 3; ++c) vb[3 * k + c] = g.v[k][c];
+      for (std::size_t k = 0; k < g.t.size(); ++k)
+        for (int c = 0; c < 3; ++c) ib[3 * k + c] = static_cast<unsigned>(g.t[k][c]);
+      if (g.t.empty()) ib[0] = ib[1] = ib[2] = 0, vb[0] = vb[1] = vb[2] = 0;  // degenerate, never hit
+      rtcCommitGeometry(geom);
+      rtcAttachGeometryByID(b.scene, geom, static_cast<unsigned>(i));
+      rtcReleaseGeometry(geom);
+      triangles += g.t.size();
+      b.parts.push_back(std::move(g));
+    }
+    rtcCommitScene(b.scene);
+    b.instance = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(b.instance, b.scene);
+    rtcSetGeometryTimeStepCount(b.instance, 1);
+    const unsigned id = static_cast<unsigned>(bodies.size());
+    rtcAttachGeometryByID(top, b.instance, id);
+    bodies.push_back(std::move(b));
+    set_transform(id, Eigen::Affine3d::Identity());
+    return id;
+  }
+
+  void set_transform(std::size_t i, const Eigen::Affine3d& T) {
+    RBody& b = bodies.at(i);
+    b.T = T;
+    b.Tf = T.cast<float>();
+    b.R = b.Tf.linear();
+    b.N = b.R.inverse().transpose();
+    float xfm[12];
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 3; ++r) xfm[3 * c + r] = b.Tf.matrix()(r, c);
+    rtcSetGeometryTransform(b.instance, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
+    rtcCommitGeometry(b.instance);
+    dirty = true;
+  }
+
+  void set_visible(std::size_t i, bool v) {
+    RBody& b = bodies.at(i);
+    if (b.visible == v) return;
+    b.visible = v;
+    if (v) rtcEnableGeometry(b.instance);
+    else rtcDisableGeometry(b.instance);
+    rtcCommitGeometry(b.instance);
+    dirty = true;
+  }
+};
+
+Renderer::Renderer(const Scene& scene) : impl_(std::make_unique<Impl>()) {
+  impl_->device = rtcNewDevice(nullptr);
+  if (!impl_->device) throw std::runtime_error("Embree: cannot create a device");
+  impl_->top = rtcNewScene(impl_->device);
+  impl_->lights = scene.lights;
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    const Body& b = scene.bodies[i];
+    std::vector<std::uint16_t> ids;
+    for (std::size_t p = 0; p < b.parts.size(); ++p) ids.push_back(scene.part_id(static_cast<int>(i), static_cast<int>(p)));
+    impl_->add(b.parts, Scene::instance_id(static_cast<int>(i)), ids, 32);
+    impl_->set_transform(i, Eigen::Affine3d(b.pose.matrix()));
+  }
+  // Hand-and-arm proxy: skin-coloured palm with two fingers, and two unit-length limb cylinders
+  // stretched by their transforms.
+  Material skin{{225, 180, 150}, {200, 150, 120}, TextureKind::Noise, 0.01};
+  Material sleeve{{60, 70, 110}, {40, 45, 80}, TextureKind::Stripes, 0.02};
+  auto boxp = [](Vec3 e, Vec3 at) {
+    Primitive p;
+    p.kind = PrimitiveKind::Box;
+    p.extents = e;
+    p.local.translation() = at;
+    return p;
+  };
+  Part palm{"hand", skin, {boxp({0.09, 0.08, 0.03}, {0, 0, 0.015}), boxp({0.02, 0.015, 0.07}, {0, 0.045, -0.035}),
+                           boxp({0.02, 0.015, 0.07}, {0, -0.045, -0.035})}};
+  Primitive limb;
+  limb.kind = PrimitiveKind::Cylinder;
+  limb.radius = 1.0;
+  limb.height = 1.0;
+  limb.local.translation() = Vec3(0, 0, 0.5);  // from z = 0 to z = 1
+  const std::uint16_t hid = scene.hand_instance_id();
+  const std::uint16_t hpid = static_cast<std::uint16_t>(scene.part_id(static_cast<int>(scene.bodies.size()), 0));
+  impl_->hand_first = impl_->add({palm}, hid, {hpid}, 16);
+  impl_->add({{"arm", sleeve, {limb}}}, hid, {hpid}, 16);
+  impl_->add({{"arm", sleeve, {limb}}}, hid, {hpid}, 16);
+  show_hand(false);
+}
+
+Renderer::~Renderer() = default;
+
+std::size_t Renderer::body_count() const { return impl_->bodies.size(); }
+void Renderer::set_pose(std::size_t body, const Pose& T) { impl_->set_transform(body, Eigen::Affine3d(T.matrix())); }
+void Renderer::set_visible(std::size_t body, bool visible) { impl_->set_visible(body, visible); }
+std::size_t Renderer::triangle_count() const { return impl_->triangles; }
+
+std::size_t Renderer::add_body(const std::vector<Part>& parts, std::uint16_t instance_id, std::uint16_t part_id,
+                               const Pose& T) {
+  const std::size_t i = impl_->add(parts, instance_id, std::vector<std::uint16_t>(parts.size(), part_id), 32);
+  set_pose(i, T);
+  return i;
+}
+
+void Renderer::show_hand(bool visible) {
+  for (std::size_t k = 0; k < 3; ++k) impl_->set_visible(impl_->hand_first + k, visible);
+}
+
+void Renderer::set_hand(const Pose& T_base_hand, const Vec3& shoulder, double /*opening*/) {
+  impl_->set_transform(impl_->hand_first, Eigen::Affine3d(T_base_hand.matrix()));
+  const Vec3 wrist = T_base_hand * Vec3(0, 0, 0.03);
+  // Elbow above the middle of shoulder..wrist, as a relaxed arm reaching down onto a table.
+  const double reach = (wrist - shoulder).norm();
+  const Vec3 elbow = 0.5 * (shoulder + wrist) + Vec3(0, 0, 0.5 * std::sqrt(std::max(0.0, 0.36 * 0.36 - 0.25 * reach * reach)));
+  auto limb = [](const Vec3& a, const Vec3& b, double r) {
+    Eigen::Affine3d T = Eigen::Affine3d::Identity();
+    const Vec3 d = b - a;
+    const double len = std::max(1e-4, d.norm());
+    T.linear() = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), d / len).toRotationMatrix() *
+                 Eigen::Scaling(r, r, len);
+    T.translation() = a;
+    return T;
+  };
+  impl_->set_transform(impl_->hand_first + 1, limb(wrist, elbow, 0.03));
+  impl_->set_transform(impl_->hand_first + 2, limb(elbow, shoulder, 0.04));
+  show_hand(true);
+}
+
+RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics& K, const RenderOptions& o) {
+  Impl& im = *impl_;
+  if (im.dirty) {
+    rtcCommitScene(im.top);
+    im.dirty = false;
+  }
+  const int W = K.width, H = K.height;
+  RenderResult out;
+  out.color = ColorImage(W, H, 3);
+  out.depth = DepthImage(W, H, 1, 0.f);
+  out.instance = MaskImage(W, H, 1, 0);
+  out.part = MaskImage(W, H, 1, 0);
+  const Eigen::Matrix3f Rc = T_base_camera.linear().cast<float>();
+  const Eigen::Vector3f org = T_base_camera.translation().cast<float>();
+  const Light* sun = nullptr;
+  for (const auto& l : im.lights)
+    if (l.type == Light::Type::Directional) {
+      sun = &l;
+      break;
+    }
+  RTCScene top = im.top;
+
+  tbb::parallel_for(tbb::blocked_range<int>(0, (H + 3) / 4), [&](const tbb::blocked_range<int>& rows) {
+    for (int ty = rows.begin(); ty != rows.end(); ++ty) {
+      for (int tx = 0; tx < (W + 3) / 4; ++tx) {
+        alignas(64) RTCRayHit16 rh;
+        alignas(64) int valid[16];
+        for (int k = 0; k < 16; ++k) {
+          const int x = tx * 4 + (k & 3), y = ty * 4 + (k >> 2);
+          valid[k] = (x < W && y < H) ? -1 : 0;
+          // Camera-frame direction with z = 1, so the hit distance t is the depth along the optical axis.
+          const Eigen::Vector3f d = Rc * Eigen::Vector3f(static_cast<float>((x - K.cx) / K.fx),
+                                                         static_cast<float>((y - K.cy) / K.fy), 1.f);
+          rh.ray.org_x[k] = org.x();
+          rh.ray.org_y[k] = org.y();
+          rh.ray.org_z[k] = org.z();
+          rh.ray.dir_x[k] = d.x();
+          rh.ray.dir_y[k] = d.y();
+          rh.ray.dir_z[k] = d.z();
+          rh.ray.tnear[k] = 0.f;
+          rh.ray.tfar[k] = 100.f;
+          rh.ray.time[k] = 0.f;
+          rh.ray.mask[k] = 0xFFFFFFFFu;  // Debian's Embree has ray masks enabled
+          rh.ray.id[k] = static_cast<unsigned>(k);
+          rh.ray.flags[k] = 0;
+          rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+          rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        }
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+        rtcIntersect16(valid, top, &ctx, &rh);
+
+        // Shadow rays towards the main light from every hit.
+        alignas(64) RTCRay16 sh;
+        alignas(64) int svalid[16];
+        Eigen::Vector3f nrm[16];
+        int any_shadow = 0;
+        for (int k = 0; k < 16; ++k) {
+          svalid[k] = 0;
+          if (!valid[k] || rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+          const RBody& b = im.bodies[rh.hit.instID[0][k]];
+          const PartGeom& g = b.parts[rh.hit.geomID[k]];
+          Eigen::Vector3f n = (b.N * g.n[rh.hit.primID[k]]).normalized();
+          const Eigen::Vector3f d(rh.ray.dir_x[k], rh.ray.dir_y[k], rh.ray.dir_z[k]);
+          if (n.dot(d) > 0) n = -n;  // two-sided: face the camera
+          nrm[k] = n;
+          if (o.shadows && sun && n.dot(-sun->direction.cast<float>()) > 0) {
+            const Eigen::Vector3f p = org + rh.ray.tfar[k] * d + 1e-4f * n;
+            sh.org_x[k] = p.x();
+            sh.org_y[k] = p.y();
+            sh.org_z[k] = p.z();
+            sh.dir_x[k] = static_cast<float>(-sun->direction.x());
+            sh.dir_y[k] = static_cast<float>(-sun->direction.y());
+            sh.dir_z[k] = static_cast<float>(-sun->direction.z());
+            sh.tnear[k] = 1e-4f;
+            sh.tfar[k] = 10.f;
+            sh.time[k] = 0.f;
+            sh.mask[k] = 0xFFFFFFFFu;
+            sh.id[k] = static_cast<unsigned>(k);
+            sh.flags[k] = 0;
+            svalid[k] = -1;
+            any_shadow = 1;
+          }
+        }
+        if (any_shadow) {
+          RTCIntersectContext sctx;
+          rtcInitIntersectContext(&sctx);
+          rtcOccluded16(svalid, top, &sctx, &sh);
+        }
+
+        for (int k = 0; k < 16; ++k) {
+          if (!valid[k]) continue;
+          const int x = tx * 4 + (k & 3), y = ty * 4 + (k >> 2);
+          std::uint8_t* px = &out.color.at(x, y, 0);
+          if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
+            const float s = static_cast<float>(y) / H;  // dim backdrop, darker towards the floor
+            px[0] = static_cast<std::uint8_t>(70 - 30 * s);
+            px[1] = static_cast<std::uint8_t>(75 - 30 * s);
+            px[2] = static_cast<std::uint8_t>(85 - 30 * s);
+            continue;
+          }
+          const RBody& b = im.bodies[rh.hit.instID[0][k]];
+          const PartGeom& g = b.parts[rh.hit.geomID[k]];
+          const Eigen::Vector3i& tri = g.t[rh.hit.primID[k]];
+          const float u = rh.hit.u[k], v = rh.hit.v[k];
+          const Eigen::Vector3f pl = (1 - u - v) * g.v[tri[0]] + u * g.v[tri[1]] + v * g.v[tri[2]];
+          const Eigen::Vector3f d(rh.ray.dir_x[k], rh.ray.dir_y[k], rh.ray.dir_z[k]);
+          const Eigen::Vector3f pw = org + rh.ray.tfar[k] * d;
+          const Eigen::Vector3f& n = nrm[k];
+          float light = 0;
+          for (const auto& l : im.lights) {
+            if (l.type == Light::Type::Ambient) {
+              light += static_cast<float>(l.intensity);
+            } else if (l.type == Light::Type::Directional) {
+              float c = std::max(0.f, n.dot(-l.direction.cast<float>()));
+              if (&l == sun && svalid[k] && sh.tfar[k] < 0) c = 0;  // occluded: tfar set to -inf
+              light += static_cast<float>(l.intensity) * c;
+            } else {
+              const Eigen::Vector3f to = l.position.cast<float>() - pw;
+              const float dist = to.norm();
+              light += static_cast<float>(l.intensity) * std::max(0.f, n.dot(to / dist)) / std::max(0.25f, dist * dist);
+            }
+          }
+          const Eigen::Vector3f a = detail::albedo(g.material, pl);
+          for (int c = 0; c < 3; ++c)
+            px[c] = static_cast<std::uint8_t>(std::clamp(255.f * a[c] * light, 0.f, 255.f));
+          out.instance.at(x, y) = b.instance_id;
+          out.part.at(x, y) = g.part_id;
+
+          double z = rh.ray.tfar[k];
+          const double cosv = std::abs(n.dot(d) / d.norm());
+          bool ok = z >= K.min_depth && z <= K.max_depth;
+          if (ok && o.depth_holes && cosv < o.grazing_cos) ok = false;
+          if (ok && o.depth_noise) {
+            const std::uint64_t pix = static_cast<std::uint64_t>(y) * W + x;
+            const double u1 = uniform(o.seed, o.frame_index, 2 * pix), u2 = uniform(o.seed, o.frame_index, 2 * pix + 1);
+            const double gauss = std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2);
+            z += gauss * o.noise_k * z * z;
+          }
+          if (ok && o.depth_step > 0) z = std::round(z / o.depth_step) * o.depth_step;
+          out.depth.at(x, y) = ok ? static_cast<float>(z) : 0.f;
+        }
+      }
+    }
+  });
+  return out;
+}
+
+}  // namespace bcse::world
