@@ -15,6 +15,7 @@ add_library(bcse_core SHARED
   src/scheduler.cpp
   src/run_record.cpp
   src/value_json.cpp
+  src/harness.cpp
 )
 add_library(BeyondCSe::core ALIAS bcse_core)
 set_target_properties(bcse_core PROPERTIES OUTPUT_NAME bcse_core VERSION ${PROJECT_VERSION} SOVERSION 0)

@@ -119,6 +119,8 @@ std::optional<ParamValue> convert(const ParamSpec& spec, const RawValue& r, cons
   return std::nullopt;
 }
 
+}  // namespace
+
 void resolve_params(StageDecl& st, Diagnostics& d) {
   const auto& specs = st.type->spec.params;
   std::map<std::string, ParamValue> values;
@@ -137,6 +139,8 @@ void resolve_params(StageDecl& st, Diagnostics& d) {
   }
   st.resolved = Params(std::move(values));
 }
+
+namespace {
 
 // Values known on entry to a step: written on every path (definite) or on some (maybe).
 struct Flow {

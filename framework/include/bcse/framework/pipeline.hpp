@@ -94,6 +94,10 @@ Pipeline parse_pipeline(const std::filesystem::path& file, const std::vector<Ove
 /// bindings and value types. Throws LoadError with every problem found.
 void validate_pipeline(Pipeline& p, const Registry& registry);
 
+/// Checks a stage's written params against its type's declarations (st.type
+/// must be set) and fills st.resolved, defaults included.
+void resolve_params(StageDecl& st, Diagnostics& d);
+
 /// parse + validate.
 Pipeline load_pipeline(const std::filesystem::path& file, const Registry& registry,
                        const std::vector<Override>& overrides = {});

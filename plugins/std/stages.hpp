@@ -1,0 +1,50 @@
+// The framework's own general-purpose stages (std.*).
+#pragma once
+
+#include "bcse/plugin.hpp"
+
+#include <random>
+
+namespace bcse::std_stages {
+
+/// Lifts an image pixel to a 3D point in the base frame with valid depth
+/// (the median of the valid depths in a small window) and the camera pose.
+class Lift : public Stage {
+ public:
+  static StageSpec spec();
+  void configure(const Params& params, Context& ctx) override;
+  void run(std::string_view op, Io& io, Context& ctx) override;
+
+ private:
+  int window_ = 2;
+};
+
+/// A seeded coin: `draw` is true with probability p. For toy pipelines and tests
+/// of the scheduler; the seed comes from the run seed, so runs repeat exactly.
+class Chance : public Stage {
+ public:
+  static StageSpec spec();
+  void configure(const Params& params, Context& ctx) override;
+  void reset(const EpisodeSpec& episode, Context& ctx) override;
+  void run(std::string_view op, Io& io, Context& ctx) override;
+
+ private:
+  double p_ = 0.5;
+  std::mt19937_64 rng_;
+};
+
+/// Counts calls within an episode; `done` once the count reaches `limit`.
+class Counter : public Stage {
+ public:
+  static StageSpec spec();
+  void configure(const Params& params, Context& ctx) override;
+  void reset(const EpisodeSpec& episode, Context& ctx) override;
+  void run(std::string_view op, Io& io, Context& ctx) override;
+
+ private:
+  std::int64_t limit_ = 1, count_ = 0;
+};
+
+void register_stages(Registrar& r);
+
+}  // namespace bcse::std_stages

@@ -1,0 +1,16 @@
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(spdlog REQUIRED)
+
+add_executable(bcse
+  bcse/main.cpp
+  bcse/common.cpp
+  bcse/cmd_plugins.cpp
+  bcse/cmd_validate.cpp
+  bcse/cmd_run.cpp
+)
+target_link_libraries(bcse PRIVATE bcse_core CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+target_compile_definitions(bcse PRIVATE BCSE_VERSION="${PROJECT_VERSION}"
+  BCSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(bcse PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS bcse RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,27 @@
+#include "common.hpp"
+
+#include <iostream>
+
+namespace bcse::cli {
+namespace fs = std::filesystem;
+
+bool load_all(Registry& reg, const PluginOptions& opts, const std::vector<fs::path>& extra) {
+  std::vector<fs::path> dirs = default_plugin_path();
+  for (const auto& d : opts.dirs) dirs.emplace_back(d);
+  for (const auto& d : extra) dirs.push_back(d);
+  auto errors = load_plugins(dirs, reg);
+  for (const auto& e : errors) std::cerr << "error: broken plugin " << e.str() << "\n";
+  return errors.empty();
+}
+
+fs::path default_pipeline() {
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec).parent_path();
+  // Installed: <prefix>/share/bcse/pipelines; build tree: the source folder.
+  for (fs::path p : {exe.parent_path() / "share" / "bcse" / "pipelines" / "main.yaml",
+                     fs::path(BCSE_SOURCE_DIR) / "pipelines" / "main.yaml"})
+    if (fs::exists(p, ec)) return p;
+  return fs::path(BCSE_SOURCE_DIR) / "pipelines" / "main.yaml";
+}
+
+}  // namespace bcse::cli

@@ -1,0 +1,27 @@
+// Shared pieces of the bcse subcommands.
+#pragma once
+
+#include "bcse/framework/loader.hpp"
+#include "bcse/framework/pipeline.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace bcse::cli {
+
+enum Exit { kOk = 0, kEpisodeFailed = 1, kInputError = 2 };
+
+/// Extra plugin folders from --plugin-path.
+struct PluginOptions {
+  std::vector<std::string> dirs;
+};
+
+/// Loads plugins from the default path plus `extra`; prints every broken plugin
+/// (path and reason) to stderr. Returns false if any plugin failed.
+bool load_all(Registry& reg, const PluginOptions& opts, const std::vector<std::filesystem::path>& extra = {});
+
+/// The pipeline the main job runs when none is given.
+std::filesystem::path default_pipeline();
+
+}  // namespace bcse::cli
