@@ -1,0 +1,35 @@
+# bcse_robot: URDF model, KDL kinematics, Bullet collision checking, safe motion
+# and physical grasp simulation. Heavy dependencies stay private (pimpl).
+find_package(Bullet REQUIRED)
+find_package(assimp REQUIRED)
+pkg_check_modules(BCSE_URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(BCSE_KDL REQUIRED IMPORTED_TARGET orocos-kdl)
+
+add_library(bcse_robot SHARED
+  src/collision_object.cpp
+  src/mesh_loader.cpp
+  src/urdf_to_kdl.cpp
+  src/robot_model.cpp
+  src/inverse_kinematics.cpp
+  src/bullet_shapes.cpp
+  src/collision_checker.cpp
+  src/safe_arm.cpp
+  src/grasp_simulator.cpp)
+add_library(BeyondCSe::robot ALIAS bcse_robot)
+target_include_directories(bcse_robot PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(bcse_robot SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
+target_link_libraries(bcse_robot
+  PUBLIC bcse_sdk
+  PRIVATE PkgConfig::BCSE_URDFDOM PkgConfig::BCSE_KDL ${BULLET_LIBRARIES} assimp::assimp)
+# The project's own arm model, found by the tests and the driver without a path guess.
+target_compile_definitions(bcse_robot PRIVATE
+  BCSE_ROBOT_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+
+if(BCSE_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(BCSE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,95 @@
+// Bullet collision checking of the arm against itself and a scene, for single
+// configurations and for whole joint-space paths. Not thread-safe: one checker
+// per thread (Bullet's broadphase is not re-entrant).
+#pragma once
+
+#include <bcse/robot/collision_object.hpp>
+#include <bcse/robot/robot_model.hpp>
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace bcse::robot {
+
+struct CheckResult {
+  bool ok = true;
+  std::string reason;  ///< e.g. "link4 collides with table (penetration 3.1 mm)"
+};
+
+struct PathCheckResult {
+  bool ok = true;
+  std::string reason;
+  int first_bad_index = -1;  ///< index into the densified samples (see interpolate())
+  int samples = 0;           ///< samples checked
+};
+
+/// One colliding pair; `other` is a link (self-collision) or a scene object.
+struct Contact {
+  std::string link, other;
+  bool self = false;
+  double distance = 0;  ///< signed; negative is penetration (metres)
+};
+
+struct CollisionCheckerOptions {
+  /// Safety distance: closer than this counts as a collision (metres).
+  double padding = 0.0;
+  /// Links that never move (the base) are not checked against the scene: the
+  /// base stands on the table and that contact does not depend on q.
+  bool ignore_static_links_vs_scene = true;
+  /// Self-collision pairs found colliding in every one of this many sampled
+  /// configurations are modelling artefacts and are disabled (0 = no sampling).
+  int always_colliding_samples = 200;
+};
+
+class CollisionChecker {
+ public:
+  explicit CollisionChecker(RobotModelPtr model, CollisionCheckerOptions options = {});
+  ~CollisionChecker();
+  CollisionChecker(const CollisionChecker&) = delete;
+  CollisionChecker& operator=(const CollisionChecker&) = delete;
+
+  const RobotModel& model() const;
+
+  /// Replaces the scene (poses in the robot base frame). Names should be unique;
+  /// reasons name the object.
+  void set_scene(const CollisionScene& scene);
+  void add_object(const CollisionObject& object);
+  bool remove_object(const std::string& name);
+  std::vector<std::string> scene_object_names() const;
+
+  /// Gripper joint value used for the finger geometry (default: fully open).
+  void set_gripper_value(double value);
+  double gripper_value() const;
+  /// Lets `link` touch scene object `object` (e.g. the fingers and the grasp
+  /// target during the final approach). "*" as link means every link.
+  void allow_contact(const std::string& link, const std::string& object);
+  void clear_allowed_contacts();
+
+  /// Limits first, then self- and scene collision.
+  CheckResult check_configuration(const JointVector& q);
+  /// The straight joint-space segment, sampled so that no joint moves more than
+  /// `resolution` rad between samples; both ends included.
+  PathCheckResult check_path(const JointVector& from, const JointVector& to, double resolution = 0.02);
+  /// A polyline through `waypoints`, densified the same way.
+  PathCheckResult check_waypoints(const std::vector<JointVector>& waypoints, double resolution = 0.02);
+  /// The samples check_path() checks (first_bad_index indexes this).
+  static std::vector<JointVector> interpolate(const JointVector& from, const JointVector& to, double resolution);
+  static std::vector<JointVector> densify(const std::vector<JointVector>& waypoints, double resolution);
+
+  /// Every colliding pair at q (no limit check), deepest first.
+  std::vector<Contact> contacts(const JointVector& q);
+
+  /// Self pairs never checked: joined by a joint, rigidly attached, or always colliding.
+  std::vector<std::pair<std::string, std::string>> disabled_self_pairs() const;
+  /// Enabled self pairs that collide at q = 0: a warning about the model's
+  /// geometry (kept enabled, because the pair can collide elsewhere too).
+  std::vector<std::pair<std::string, std::string>> zero_pose_self_collisions() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace bcse::robot

@@ -1,0 +1,15 @@
+# Unit tests: fast ones carry LABELS unit, the longer physics runs LABELS slow.
+set(BCSE_ROBOT_TEST_DEFS BCSE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+
+function(bcse_robot_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE bcse_robot GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE ${BCSE_ROBOT_TEST_DEFS})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+bcse_robot_test(test_robot_model unit test_robot_model.cpp)
+bcse_robot_test(test_robot_ik unit test_robot_ik.cpp test_scene_fixtures.cpp)
+bcse_robot_test(test_robot_collision unit test_robot_collision.cpp test_scene_fixtures.cpp)
+bcse_robot_test(test_robot_motion unit test_robot_motion.cpp test_scene_fixtures.cpp)
+bcse_robot_test(test_robot_grasp unit test_robot_grasp.cpp)

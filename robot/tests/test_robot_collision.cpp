@@ -1,0 +1,143 @@
+#include "test_scene_fixtures.hpp"
+
+#include <bcse/robot/collision_checker.hpp>
+
+#include <gtest/gtest.h>
+
+using namespace bcse;
+using namespace bcse::robot;
+
+namespace {
+std::shared_ptr<CollisionChecker> make_checker() {
+  auto c = std::make_shared<CollisionChecker>(RobotModel::load(default_robot_urdf()));
+  c->set_scene(fixtures::table_scene());
+  return c;
+}
+// Arm reaching forward over the table, camera looking down: free.
+const JointVector kObserve{0.0, -0.5, 1.3, -0.3, 1.5708, 0.0};
+}  // namespace
+
+TEST(RobotCollision, ZeroPoseAndObservationPoseAreFree) {
+  auto c = make_checker();
+  EXPECT_TRUE(c->zero_pose_self_collisions().empty());
+  const auto zero = c->check_configuration(JointVector(6, 0.0));
+  EXPECT_TRUE(zero.ok) << zero.reason;
+  const auto obs = c->check_configuration(kObserve);
+  EXPECT_TRUE(obs.ok) << obs.reason;
+}
+
+TEST(RobotCollision, AdjacentPairsAreDisabledOthersAreNot) {
+  auto c = make_checker();
+  const auto d = c->disabled_self_pairs();
+  auto has = [&](std::string a, std::string b) {
+    if (b < a) std::swap(a, b);
+    return std::find(d.begin(), d.end(), std::make_pair(a, b)) != d.end();
+  };
+  EXPECT_TRUE(has("link3", "link4"));
+  EXPECT_TRUE(has("link0", "link1"));
+  EXPECT_TRUE(has("gripper_base", "link6"));  // rigidly attached
+  EXPECT_FALSE(has("link2", "link4"));
+  EXPECT_FALSE(has("link0", "gripper_base"));
+  EXPECT_FALSE(has("link5", "camera_link"));
+}
+
+TEST(RobotCollision, ReachingIntoTheTableIsACollisionNamingTheTable) {
+  auto c = make_checker();
+  // Shoulder folded forward and down: the wrist goes below the table surface.
+  const JointVector down{0.0, 1.6, 0.6, 0.0, 0.0, 0.0};
+  const auto r = c->check_configuration(down);
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("collides with table"), std::string::npos) << r.reason;
+  // The same configuration without a scene is only checked for self-collision.
+  c->set_scene({});
+  EXPECT_TRUE(c->check_configuration(down).ok) << c->check_configuration(down).reason;
+}
+
+TEST(RobotCollision, FoldedArmIsASelfCollision) {
+  auto c = make_checker();
+  const JointVector folded{0.0, 0.0, 2.9, 0.0, 0.0, 0.0};  // elbow folded back onto the upper arm
+  const auto r = c->check_configuration(folded);
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("self-collision"), std::string::npos) << r.reason;
+}
+
+TEST(RobotCollision, LimitsAreCheckedFirst) {
+  auto c = make_checker();
+  JointVector q = kObserve;
+  q[2] = 6.5;
+  const auto r = c->check_configuration(q);
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("joint3 = 6.500 rad is outside"), std::string::npos) << r.reason;
+}
+
+TEST(RobotCollision, PathThroughTheTableIsRefusedWithFirstBadSample) {
+  auto c = make_checker();
+  // Both ends are free; swinging the shoulder forward between them sweeps the arm through the table.
+  const JointVector a{0.0, -1.2, 1.0, 0.0, 0.0, 0.0};
+  const JointVector b{0.0, 2.2, -1.0, 0.0, 0.0, 0.0};
+  ASSERT_TRUE(c->check_configuration(a).ok) << c->check_configuration(a).reason;
+  ASSERT_TRUE(c->check_configuration(b).ok) << c->check_configuration(b).reason;
+  const auto r = c->check_path(a, b, 0.02);
+  ASSERT_FALSE(r.ok);
+  EXPECT_GT(r.first_bad_index, 0);
+  EXPECT_NE(r.reason.find("collides with table"), std::string::npos) << r.reason;
+  const auto samples = CollisionChecker::interpolate(a, b, 0.02);
+  EXPECT_TRUE(c->check_configuration(samples[static_cast<size_t>(r.first_bad_index) - 1]).ok);
+  EXPECT_FALSE(c->check_configuration(samples[static_cast<size_t>(r.first_bad_index)]).ok);
+}
+
+TEST(RobotCollision, PathThroughTheArmItselfIsRefused) {
+  auto c = make_checker();
+  c->set_scene({});
+  const JointVector a{0.0, 0.0, 2.0, 0.0, 0.0, 0.0};
+  const JointVector b{0.0, 0.0, -2.0, 0.0, 0.0, 0.0};  // the elbow swings through the upper arm? no: through fold at +-2.9
+  const JointVector fold_a{0.0, 0.0, 1.5, 0.0, 0.0, 0.0}, fold_b{0.0, 0.0, 4.5, 0.0, 0.0, 0.0};
+  (void)a;
+  (void)b;
+  ASSERT_TRUE(c->check_configuration(fold_a).ok);
+  ASSERT_TRUE(c->check_configuration(fold_b).ok) << c->check_configuration(fold_b).reason;
+  const auto r = c->check_path(fold_a, fold_b, 0.02);
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("self-collision"), std::string::npos) << r.reason;
+}
+
+TEST(RobotCollision, AllowedContactsAndPadding) {
+  auto c = make_checker();
+  const JointVector down{0.0, 1.6, 0.6, 0.0, 0.0, 0.0};
+  c->allow_contact("*", "table");
+  EXPECT_TRUE(c->check_configuration(down).ok);
+  c->clear_allowed_contacts();
+  EXPECT_FALSE(c->check_configuration(down).ok);
+}
+
+TEST(RobotCollision, VoxelAndMeshObstacles) {
+  auto c = make_checker();
+  c->set_scene({});
+  const Pose camera = c->model().fk_camera(kObserve);
+  // A block of unknown voxels right in front of the camera.
+  std::vector<Vec3> centres;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) centres.push_back(camera * Vec3((i - 1.5) * 0.02, (j - 1.5) * 0.02, 0.0));
+  c->add_object({"unknown_space", Pose::Identity(), CollisionShape::voxels(centres, 0.02)});
+  auto r = c->check_configuration(kObserve);
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("unknown_space"), std::string::npos) << r.reason;
+  EXPECT_TRUE(c->remove_object("unknown_space"));
+  EXPECT_TRUE(c->check_configuration(kObserve).ok);
+  // A triangle mesh (two triangles) spanning the gripper.
+  const Pose g = c->model().fk_grasp(kObserve);
+  std::vector<Vec3> v{g * Vec3(-0.2, -0.2, 0), g * Vec3(0.2, -0.2, 0), g * Vec3(0.2, 0.2, 0), g * Vec3(-0.2, 0.2, 0)};
+  c->add_object({"sheet", Pose::Identity(), CollisionShape::triangle_mesh(v, {{0, 1, 2}, {0, 2, 3}})});
+  r = c->check_configuration(kObserve);
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("sheet"), std::string::npos) << r.reason;
+}
+
+TEST(RobotCollision, SharedRealUrdfChecks) {
+  auto real = RobotModel::load(std::string(BCSE_SHARED_DIR) + "/robots/omy_f3m/omy_f3m.urdf");
+  CollisionChecker c(real);
+  c.set_scene(fixtures::table_scene());
+  const auto r = c.check_configuration({0.0, 1.6, 0.6, 0.0, 0.0, 0.0});
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("table"), std::string::npos) << r.reason;
+}
