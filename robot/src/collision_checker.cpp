@@ -108,10 +108,12 @@ struct CollisionChecker::Impl : btOverlapFilterCallback {
       auto* a = static_cast<btCollisionObject*>(pairs[i].m_pProxy0->m_clientObject);
       auto* b = static_cast<btCollisionObject*>(pairs[i].m_pProxy1->m_clientObject);
       if (!pair_enabled(a, b)) continue;  // the filter may have changed since the pair was cached
+      const bool self = a->getUserIndex2() == kLinkKind && b->getUserIndex2() == kLinkKind;
+      const double limit = self ? options.self_padding : options.padding;
       MinDistance cb;
-      cb.m_closestDistanceThreshold = btScalar(options.padding);
+      cb.m_closestDistanceThreshold = btScalar(limit);
       world.contactPairTest(a, b, cb);
-      if (!(cb.min < options.padding)) continue;
+      if (!(cb.min < limit)) continue;
       if (b->getUserIndex2() == kLinkKind && a->getUserIndex2() == kSceneKind) std::swap(a, b);
       Contact c{name_of(a), name_of(b), b->getUserIndex2() == kLinkKind, cb.min};
       if (c.self && c.other < c.link) std::swap(c.link, c.other);

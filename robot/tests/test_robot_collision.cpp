@@ -72,9 +72,10 @@ TEST(RobotCollision, LimitsAreCheckedFirst) {
 
 TEST(RobotCollision, PathThroughTheTableIsRefusedWithFirstBadSample) {
   auto c = make_checker();
-  // Both ends are free; swinging the shoulder forward between them sweeps the arm through the table.
-  const JointVector a{0.0, -1.2, 1.0, 0.0, 0.0, 0.0};
-  const JointVector b{0.0, 2.2, -1.0, 0.0, 0.0, 0.0};
+  // Arm leaning over the table; both ends are free, but swinging the wrist
+  // (joint4) from one side to the other sweeps the hand through the table top.
+  const JointVector a{0.0, 0.8, 2.0, -1.5, 0.0, 0.0};
+  const JointVector b{0.0, 0.8, 2.0, 1.5, 0.0, 0.0};
   ASSERT_TRUE(c->check_configuration(a).ok) << c->check_configuration(a).reason;
   ASSERT_TRUE(c->check_configuration(b).ok) << c->check_configuration(b).reason;
   const auto r = c->check_path(a, b, 0.02);
@@ -89,16 +90,14 @@ TEST(RobotCollision, PathThroughTheTableIsRefusedWithFirstBadSample) {
 TEST(RobotCollision, PathThroughTheArmItselfIsRefused) {
   auto c = make_checker();
   c->set_scene({});
-  const JointVector a{0.0, 0.0, 2.0, 0.0, 0.0, 0.0};
-  const JointVector b{0.0, 0.0, -2.0, 0.0, 0.0, 0.0};  // the elbow swings through the upper arm? no: through fold at +-2.9
+  // The elbow turning from 1.5 to 4.5 rad passes the forearm through the upper
+  // arm (both ends are free: the forearm is offset, so it clears on either side).
   const JointVector fold_a{0.0, 0.0, 1.5, 0.0, 0.0, 0.0}, fold_b{0.0, 0.0, 4.5, 0.0, 0.0, 0.0};
-  (void)a;
-  (void)b;
   ASSERT_TRUE(c->check_configuration(fold_a).ok);
   ASSERT_TRUE(c->check_configuration(fold_b).ok) << c->check_configuration(fold_b).reason;
   const auto r = c->check_path(fold_a, fold_b, 0.02);
   ASSERT_FALSE(r.ok);
-  EXPECT_NE(r.reason.find("self-collision"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("link2 collides with link4 (self-collision"), std::string::npos) << r.reason;
 }
 
 TEST(RobotCollision, AllowedContactsAndPadding) {
@@ -108,6 +107,22 @@ TEST(RobotCollision, AllowedContactsAndPadding) {
   EXPECT_TRUE(c->check_configuration(down).ok);
   c->clear_allowed_contacts();
   EXPECT_FALSE(c->check_configuration(down).ok);
+  // Padding: a ball 1 cm beyond the fingertips is free without a safety
+  // distance and a collision with a 1.5 cm one.
+  const Pose g = c->model().fk_grasp(kObserve);
+  const Vec3 ball = g * Vec3(0, 0, 0.026 + 0.01 + 0.01);  // fingertips end 26 mm past the grasp centre
+  const CollisionScene scene{{"ball", Pose(Eigen::Translation3d(ball)), CollisionShape::sphere(0.01)}};
+  c->set_scene(scene);
+  c->set_gripper_value(0.0);  // fingers shut, on the axis
+  EXPECT_TRUE(c->check_configuration(kObserve).ok) << c->check_configuration(kObserve).reason;
+  CollisionCheckerOptions o;
+  o.padding = 0.015;
+  CollisionChecker padded(RobotModel::load(default_robot_urdf()), o);
+  padded.set_scene(scene);
+  padded.set_gripper_value(0.0);
+  const auto r = padded.check_configuration(kObserve);
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("collides with ball (closer than the safety distance"), std::string::npos) << r.reason;
 }
 
 TEST(RobotCollision, VoxelAndMeshObstacles) {

@@ -20,7 +20,7 @@ CollisionScene table_scene() {
   return {
       {"table", at(0.35, 0.0, -0.025), CollisionShape::box({1.2, 1.2, 0.05})},
       {"crate", at(0.5, 0.3, 0.06), CollisionShape::box({0.12, 0.12, 0.12})},
-      {"wall", at(0.45, -0.35, 0.1), CollisionShape::box({0.3, 0.02, 0.2})},
+      {"wall", at(0.45, -0.55, 0.1), CollisionShape::box({0.3, 0.02, 0.2})},
   };
 }
 

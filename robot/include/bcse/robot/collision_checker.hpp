@@ -33,8 +33,10 @@ struct Contact {
 };
 
 struct CollisionCheckerOptions {
-  /// Safety distance: closer than this counts as a collision (metres).
+  /// Safety distance to the scene: closer than this counts as a collision (metres).
   double padding = 0.0;
+  /// The same between the arm's own links (their boxes are already generous).
+  double self_padding = 0.0;
   /// Links that never move (the base) are not checked against the scene: the
   /// base stands on the table and that contact does not depend on q.
   bool ignore_static_links_vs_scene = true;
