@@ -478,8 +478,8 @@ Pipeline parse_pipeline(const fs::path& file, const std::vector<Override>& overr
   for (auto it = docs.rbegin(); it != docs.rend(); ++it) merge(p, std::move(*it), d);
   if (d.empty() && p.program.empty())
     d.error({file.string(), 1, 1}, "pipeline has no 'program' (its own or one it extends)");
-  for (const auto& o : overrides) apply_override(p, o, d);
   if (!d.empty()) throw LoadError(std::move(d));
+  for (const auto& o : overrides) apply_override(p, o, p.override_errors);
   return p;
 }
 

@@ -163,7 +163,7 @@ class ProgramChecker {
       d_.error({p_.file.string(), 1, 1}, "pipeline has no 'result: success: VALUE', the bool that says an episode succeeded");
     }
     for (const auto& [name, loc] : p_.record)
-      if (!f.definite.count(name) && !f.maybe.count(name))
+      if (!f.definite.count(name) && !f.maybe.count(name) && !unresolved_)
         d_.error(loc, "recorded value '" + name + "' is never written by the program" + did_you_mean(name, all_values()));
     p_.value_types = types_;
   }
@@ -196,9 +196,13 @@ class ProgramChecker {
         std::vector<std::string> names;
         for (const auto& x : p_.stages) names.push_back(x.name);
         d_.error(s.stage_loc, "call to unknown stage '" + s.stage + "'" + did_you_mean(s.stage, names));
+        unresolved_ = true;
         continue;
       }
-      if (!st->type) continue;  // unknown plugin already reported
+      if (!st->type) {  // unknown plugin already reported
+        unresolved_ = true;
+        continue;
+      }
       const OpSpec* op = op_of(s);
       if (!op) {
         std::vector<std::string> ops;
@@ -207,6 +211,7 @@ class ProgramChecker {
         for (const auto& o : ops) list += (list.empty() ? "" : ", ") + o;
         d_.error(s.stage_loc, "stage '" + s.stage + "' (" + st->plugin + ") has no op '" + s.op + "'" +
                                   did_you_mean(s.op, ops) + "; expected one of " + list);
+        unresolved_ = true;
         continue;
       }
       check_bindings(s, *op, s.in, PortDir::In);
@@ -264,6 +269,8 @@ class ProgramChecker {
 
   void check_read(const std::string& value, const Loc& loc, const Flow& f, const std::string& what) {
     if (f.definite.count(value)) return;
+    // A call that could not be resolved may have written it: its error is enough.
+    if (unresolved_ && !types_.count(value)) return;
     if (f.maybe.count(value)) {
       d_.error(loc, what + " reads value '" + value + "', which is not written on every path before it "
                                                         "(written only inside a branch or loop)");
@@ -339,12 +346,13 @@ class ProgramChecker {
   std::map<std::string, std::string> types_;
   std::map<std::string, Loc> writer_loc_;
   std::set<std::string> loop_names_;
+  bool unresolved_ = false;
 };
 
 }  // namespace
 
 void validate_pipeline(Pipeline& p, const Registry& registry) {
-  Diagnostics d;
+  Diagnostics d = p.override_errors;
   const StageDecl* driver = nullptr;
   for (auto& st : p.stages) {
     st.type = registry.find(st.plugin);

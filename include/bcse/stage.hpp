@@ -43,11 +43,11 @@ BCSE_API PortSpec out_port(std::string name, std::string type, std::string desc)
 
 /// What a plugin registers for each stage type.
 struct StageSpec {
-  std::string type;  ///< unique registered name, "<role>.<name>", e.g. "reasoner.oracle"
-  std::string role;  ///< "reasoner", "robot_driver", ... or "generic"
-  std::string description;
-  std::vector<ParamSpec> params;
-  std::vector<OpSpec> ops;  ///< filled from the role for role stages
+  std::string type{};  ///< unique registered name, "<role>.<name>", e.g. "reasoner.oracle"
+  std::string role{};  ///< "reasoner", "robot_driver", ... or "generic" (filled by Registrar::add)
+  std::string description{};
+  std::vector<ParamSpec> params{};
+  std::vector<OpSpec> ops{};  ///< filled from the role for role stages
 };
 
 /// One episode: a scene (or recording) and one query on it.

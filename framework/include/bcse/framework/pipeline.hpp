@@ -76,6 +76,7 @@ struct Pipeline {
   std::vector<std::pair<std::string, Loc>> record;  ///< result.record
   std::vector<std::filesystem::path> plugin_path;  ///< absolute
   std::map<std::string, std::string> value_types;  ///< after validation: every value's type
+  Diagnostics override_errors;  ///< bad --set entries, reported with the validation errors
 
   const StageDecl* stage(const std::string& name) const;
   StageDecl* stage(const std::string& name);

@@ -14,8 +14,8 @@ namespace bcse {
 
 struct RunOptions {
   std::uint64_t seed = 0;
-  std::string scene;                ///< handed to the driver; empty = its default
-  std::filesystem::path out_dir;    ///< run records go here; empty = none written
+  std::string scene{};              ///< handed to the driver; empty = its default
+  std::filesystem::path out_dir{};  ///< run records go here; empty = none written
   int max_episodes = 0;             ///< 0 = all
 };
 

@@ -1,0 +1,33 @@
+add_subdirectory(fixtures)
+
+add_executable(framework_tests
+  loader_test.cpp
+  pipeline_test.cpp
+  bad_pipelines_test.cpp
+  scheduler_test.cpp
+  cli_test.cpp
+)
+target_link_libraries(framework_tests PRIVATE bcse_core GTest::gtest GTest::gtest_main)
+add_dependencies(framework_tests fixture_good fixture_wrong_abi fixture_wrong_fingerprint fixture_no_entry
+  fixture_duplicate fixture_throwing_register)
+if(TARGET bcse)
+  add_dependencies(framework_tests bcse)
+endif()
+if(TARGET bcse_std)
+  add_dependencies(framework_tests bcse_std)
+endif()
+target_compile_definitions(framework_tests PRIVATE
+  BCSE_FIXTURE_DIR="${BCSE_FIXTURE_DIR}"
+  BCSE_TEST_PIPELINES="${CMAKE_CURRENT_SOURCE_DIR}/pipelines"
+  BCSE_PROJECT_PIPELINES="${PROJECT_SOURCE_DIR}/pipelines"
+  BCSE_PLUGIN_DIR="${BCSE_PLUGIN_OUTPUT_DIR}"
+  BCSE_BIN="${CMAKE_BINARY_DIR}/bin/bcse")
+gtest_discover_tests(framework_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# The SDK as a third party sees it: install, build the plugin template out of
+# tree, run its own test, then load it from a pipeline.
+add_test(NAME sdk.OutOfTreePluginBuildsLoadsAndRuns
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_BINARY_DIR}/sdk-test -DGENERATOR=${CMAKE_GENERATOR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree.cmake)
+set_tests_properties(sdk.OutOfTreePluginBuildsLoadsAndRuns PROPERTIES LABELS slow TIMEOUT 600)

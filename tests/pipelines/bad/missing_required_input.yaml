@@ -1,0 +1,8 @@
+bcse: 1
+stages:
+  src: {plugin: fixture.source}
+  sc: {plugin: fixture.scale}
+program:
+  - call: src.emit
+  - call: sc.apply
+result: {success: flag}

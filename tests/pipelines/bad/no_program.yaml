@@ -1,0 +1,4 @@
+bcse: 1
+stages:
+  src: {plugin: fixture.source}
+result: {success: flag}

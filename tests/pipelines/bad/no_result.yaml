@@ -1,0 +1,5 @@
+bcse: 1
+stages:
+  src: {plugin: fixture.source}
+program:
+  - call: src.emit

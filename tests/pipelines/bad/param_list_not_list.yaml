@@ -1,0 +1,12 @@
+bcse: 1
+stages:
+  src: {plugin: fixture.source}
+  sc:
+    plugin: fixture.scale
+    params:
+      weights: 3
+program:
+  - call: src.emit
+  - call: sc.apply
+    in: {x: value}
+result: {success: flag}

@@ -1,0 +1,11 @@
+bcse: 1
+stages:
+  src: {plugin: fixture.source}
+  sc:
+    plugin: fixture.scale
+    params: {gain: 11}
+program:
+  - call: src.emit
+  - call: sc.apply
+    in: {x: value}
+result: {success: flag}

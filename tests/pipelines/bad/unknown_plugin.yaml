@@ -1,0 +1,8 @@
+bcse: 1
+stages:
+  sc:
+    plugin: fixture.scael
+program:
+  - call: sc.apply
+    in: {x: one}
+result: {success: ok}

@@ -1,0 +1,6 @@
+bcse: 1
+stages:
+  source: {plugin: fixture.source}
+program:
+  - call: sourse.emit
+result: {success: flag}

@@ -1,0 +1,217 @@
+// Running programs: values, loops, branches, failures, ground-truth marking,
+// determinism and run records.
+#include "bcse/framework/loader.hpp"
+#include "bcse/framework/scheduler.hpp"
+#include "bcse/ground_truth.hpp"
+#include "bcse/roles/robot_driver.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+using namespace bcse;
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+class FakeTruth : public GroundTruth {
+ public:
+  EventRecord events() const override { return {{"pick_and_place", "cup", "", 0, 1}}; }
+  std::string target() const override { return "cup"; }
+  OrientedBox3 target_box() const override { return {}; }
+  int mask_id(const std::string&) const override { return 1; }
+  std::optional<MaskImage> instance_mask(double) const override { return std::nullopt; }
+  std::optional<MaskImage> part_mask(double) const override { return std::nullopt; }
+  std::string grasped() const override { return ""; }
+};
+
+// A driver over a list of numbered episodes; a real driver's contract minus the arm.
+class ListDriver : public RobotDriver {
+ public:
+  std::vector<EpisodeSpec> episodes(const std::string&, Context&) override {
+    return {{"s", "q0", "first", 0, 0}, {"s", "q1", "second", 0, 0}, {"s", "q2", "third", 0, 0}};
+  }
+  void reset(const EpisodeSpec& e, Context&) override { query_ = e.query; }
+  Video history(Context&) override {
+    Video v;
+    auto f = std::make_shared<RgbdFrame>();
+    f->stamp = 1.5;
+    v.frames.push_back(f);
+    return v;
+  }
+  RgbdFrame observe(Context&) override { return {}; }
+  std::optional<JointVector> reach_camera(const Pose&, Context&) override { return std::nullopt; }
+  MotionResult move_camera(const Pose&, Context&) override { return {false, "no arm"}; }
+  MotionResult move_joints(const std::vector<JointVector>&, Context&) override { return {false, "no arm"}; }
+  GraspResult grasp(const Grasp&, Context&) override { return {false, false, "no arm"}; }
+  JointVector joints(Context&) override { return {}; }
+  const GroundTruth* ground_truth() const override { return &truth_; }
+
+ private:
+  std::string query_;
+  FakeTruth truth_;
+};
+
+// Reads the instruction; throws on the second episode; peeks at ground truth when asked.
+class Judge : public Stage {
+ public:
+  void configure(const Params& p, Context&) override { peek_ = p.get_bool("peek"); }
+  void run(std::string_view, Io& io, Context& ctx) override {
+    const std::string& instr = io.in<std::string>("instruction");
+    if (instr == "second") throw std::runtime_error("cannot judge '" + instr + "'");
+    if (peek_) ctx.ground_truth();
+    io.out("ok", instr.size() > 3);
+    io.out("seed", static_cast<std::int64_t>(ctx.seed() % 1000003));
+  }
+
+ private:
+  bool peek_ = false;
+};
+
+Registry& registry() {
+  static Registry reg = [] {
+    Registry r;
+    EXPECT_TRUE(load_plugins({fs::path(BCSE_FIXTURE_DIR) / "good", fs::path(BCSE_PLUGIN_DIR)}, r).empty());
+    r.add<ListDriver>({.type = "test.driver", .description = "episodes from a list", .params = {}});
+    r.add<Judge>({.type = "test.judge",
+                  .description = "judges the instruction",
+                  .params = {param_bool("peek", false, "read ground truth")},
+                  .ops = {{"judge", "", {in_port("instruction", "string", ""), out_port("ok", "bool", ""),
+                                         out_port("seed", "int", "")}}}});
+    return r;
+  }();
+  return reg;
+}
+
+fs::path write_temp(const std::string& name, const std::string& text) {
+  fs::path dir = fs::temp_directory_path() / "bcse-scheduler-test";
+  fs::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return dir / name;
+}
+
+const char* kDriverPipeline = R"(bcse: 1
+name: judged
+stages:
+  robot: {plugin: test.driver}
+  judge: {plugin: test.judge, params: {peek: true}}
+  other: {plugin: test.judge}
+program:
+  - call: robot.history
+  - call: judge.judge
+  - call: other.judge
+    out: {ok: ok2, seed: seed2}
+result:
+  success: ok
+  record: [ok, seed, seed2]
+)";
+
+}  // namespace
+
+TEST(Scheduler, RunsLoopAndBranchWithValuesFlowingByName) {
+  Pipeline p = load_pipeline(fs::path(BCSE_TEST_PIPELINES) / "good" / "base.yaml", registry());
+  RunSummary s = run_pipeline(p, registry(), {});
+  ASSERT_EQ(s.episodes.size(), 1u);
+  const auto& e = s.episodes[0];
+  EXPECT_EQ(e.status, EpisodeResult::Status::Success) << e.cause;
+  json v = json::parse(e.values_json);
+  EXPECT_DOUBLE_EQ(v["value"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(v["doubled"].get<double>(), 4.0);
+  EXPECT_DOUBLE_EQ(v["result"].get<double>(), 8.0);
+  ASSERT_EQ(e.steps.size(), 3u);  // emit, one loop iteration (flag already true), then-branch
+  EXPECT_EQ(e.steps[1].iteration, 1);
+}
+
+TEST(Scheduler, LoopRunsToItsBudgetWhenTheConditionNeverHolds) {
+  Pipeline p = load_pipeline(fs::path(BCSE_TEST_PIPELINES) / "good" / "base.yaml", registry(),
+                             {{"src.value", "-1"}, {"grow.budget", "4"}});
+  RunSummary s = run_pipeline(p, registry(), {});
+  const auto& e = s.episodes[0];
+  EXPECT_EQ(e.status, EpisodeResult::Status::Failed);
+  EXPECT_EQ(e.cause, "'flag' is false");
+  int loop_steps = 0;
+  for (const auto& st : e.steps) loop_steps += st.path == "program[1].do[0]";
+  EXPECT_EQ(loop_steps, 4);
+  EXPECT_DOUBLE_EQ(json::parse(e.values_json)["result"].get<double>(), -1.0);  // else-branch
+}
+
+TEST(Scheduler, ThrowingStageEndsOnlyItsEpisodeWithTheCause) {
+  Pipeline p = load_pipeline(write_temp("judged.yaml", kDriverPipeline), registry());
+  RunSummary s = run_pipeline(p, registry(), {});
+  ASSERT_EQ(s.episodes.size(), 3u);
+  EXPECT_EQ(s.episodes[0].status, EpisodeResult::Status::Success);
+  EXPECT_EQ(s.episodes[1].status, EpisodeResult::Status::Error);
+  EXPECT_EQ(s.episodes[1].cause, "program[1] (judge.judge): cannot judge 'second'");
+  EXPECT_FALSE(s.episodes[1].steps.back().ok);
+  EXPECT_EQ(s.episodes[2].status, EpisodeResult::Status::Success);
+  EXPECT_EQ(s.succeeded, 2);
+  EXPECT_EQ(s.errors, 1);
+}
+
+TEST(Scheduler, GroundTruthReadersAreRecorded) {
+  Pipeline p = load_pipeline(write_temp("judged.yaml", kDriverPipeline), registry());
+  RunSummary s = run_pipeline(p, registry(), {});
+  EXPECT_EQ(s.episodes[0].ground_truth_readers, std::vector<std::string>{"judge"});
+  json r = json::parse(s.results_json);
+  EXPECT_TRUE(r["episodes"][0]["used_ground_truth"].get<bool>());
+}
+
+TEST(Scheduler, SameSeedSameBytesOtherSeedOtherDraws) {
+  Pipeline p = load_pipeline(write_temp("judged.yaml", kDriverPipeline), registry());
+  RunSummary a = run_pipeline(p, registry(), {.seed = 5});
+  RunSummary b = run_pipeline(p, registry(), {.seed = 5});
+  RunSummary c = run_pipeline(p, registry(), {.seed = 6});
+  EXPECT_EQ(a.results_json, b.results_json);
+  EXPECT_NE(a.results_json, c.results_json);
+  // Stages and episodes get distinct seeds.
+  json v = json::parse(a.episodes[0].values_json), w = json::parse(a.episodes[2].values_json);
+  EXPECT_NE(v["seed"], v["seed2"]);
+  EXPECT_NE(v["seed"], w["seed"]);
+}
+
+TEST(Scheduler, ConfigureFailureNamesStagePluginAndLibrary) {
+  fs::path f = write_temp("explode.yaml", R"(bcse: 1
+stages:
+  src: {plugin: fixture.source, params: {mode: explode}}
+program:
+  - call: src.emit
+result: {success: flag}
+)");
+  Pipeline p = load_pipeline(f, registry());
+  try {
+    run_pipeline(p, registry(), {});
+    FAIL();
+  } catch (const SetupError& e) {
+    std::string want = "stage 'src' (plugin 'fixture.source' from " +
+                       (fs::path(BCSE_FIXTURE_DIR) / "good" / "good.so").string() +
+                       "): configure failed: mode 'explode' refuses to configure";
+    EXPECT_EQ(e.what(), want);
+  }
+}
+
+TEST(Scheduler, SceneWithoutDriverIsAnError) {
+  Pipeline p = load_pipeline(fs::path(BCSE_TEST_PIPELINES) / "good" / "base.yaml", registry());
+  EXPECT_THROW(run_pipeline(p, registry(), {.scene = "x.yaml"}), SetupError);
+}
+
+TEST(Scheduler, RunRecordHasPipelinePluginsStepsAndTimings) {
+  fs::path out = fs::temp_directory_path() / "bcse-scheduler-test" / "record";
+  fs::remove_all(out);
+  Pipeline p = load_pipeline(fs::path(BCSE_TEST_PIPELINES) / "good" / "ablation.yaml", registry());
+  RunSummary s = run_pipeline(p, registry(), {.seed = 3, .out_dir = out});
+  json run = json::parse(std::ifstream(out / "run.json"));
+  EXPECT_EQ(run["seed"], 3);
+  EXPECT_EQ(run["pipeline"]["name"], "ablation");
+  EXPECT_EQ(run["pipeline"]["chain"].size(), 2u);
+  EXPECT_EQ(run["pipeline"]["stages"]["double"]["params"]["gain"], -1.5);
+  EXPECT_EQ(run["plugins"]["fixture_good"]["version"], "1.2.3");
+  EXPECT_EQ(run["plugins"]["fixture_good"]["fingerprint"], BCSE_BUILD_FINGERPRINT);
+  ASSERT_FALSE(run["episodes"][0]["steps"].empty());
+  EXPECT_TRUE(run["episodes"][0]["steps"][0].contains("ms"));
+  std::ifstream res(out / "results.json");
+  std::string text((std::istreambuf_iterator<char>(res)), {});
+  EXPECT_EQ(text, s.results_json);
+  EXPECT_EQ(text.find("\"ms\""), std::string::npos);  // the deterministic file has no timings
+}
