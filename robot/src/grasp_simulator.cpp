@@ -297,6 +297,7 @@ GraspOutcome simulate_grasp(const std::vector<PhysicsBody>& bodies, const std::s
       out.lifted_body = s.name;
     }
   }
+  out.lifted_height = best_lift;
   const bool closed_fully = out.final_opening < 1e-3;
   if (!out.lifted_body.empty() && (target.empty() || out.lifted_body == target)) {
     out.success = true;

@@ -1,5 +1,6 @@
 #include "bcse/robot/safe_arm.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace bcse::robot {
@@ -24,14 +25,20 @@ MotionResult SafeArm::refuse(std::string reason) {
 
 MotionResult SafeArm::execute(MotionResult planned) {
   if (!planned.ok) return refuse(planned.reason);
+  // A plan made from another start would jump: never execute it.
+  for (size_t i = 0; i < q_.size(); ++i) {
+    if (planned.path.empty() || std::abs(planned.path.front()[i] - q_[i]) > 1e-9) {
+      return refuse("refused: the planned path does not start at the current configuration");
+    }
+  }
   if (executor_) executor_(planned.path);
   q_ = planned.path.back();
   return planned;
 }
 
-MotionResult SafeArm::plan_along(const std::vector<JointVector>& waypoints) {
+MotionResult SafeArm::plan_along_from(const JointVector& from, const std::vector<JointVector>& waypoints) {
   MotionResult r;
-  std::vector<JointVector> full{q_};
+  std::vector<JointVector> full{from};
   full.insert(full.end(), waypoints.begin(), waypoints.end());
   const auto check = checker_->check_waypoints(full, options_.path_resolution);
   if (!check.ok) {
@@ -43,7 +50,7 @@ MotionResult SafeArm::plan_along(const std::vector<JointVector>& waypoints) {
   return r;
 }
 
-MotionResult SafeArm::plan_link_to(const std::string& link, const Pose& T_base_link) {
+MotionResult SafeArm::plan_link_from(const JointVector& from, const std::string& link, const Pose& T_base_link) {
   MotionResult r;
   if (link.empty()) {
     r.reason = "refused: the robot has no such frame";
@@ -53,17 +60,17 @@ MotionResult SafeArm::plan_link_to(const std::string& link, const Pose& T_base_l
   std::string last_reason;
   // A solution is only accepted when it and the whole path to it are free.
   ik.accept = [&](const JointVector& q) {
-    const auto c = checker_->check_path(q_, q, options_.path_resolution);
+    const auto c = checker_->check_path(from, q, options_.path_resolution);
     if (!c.ok) last_reason = c.reason;
     return c.ok;
   };
-  const IkResult sol = model_->ik(link, T_base_link, q_, ik);
+  const IkResult sol = model_->ik(link, T_base_link, from, ik);
   if (!sol.ok) {
     r.reason = "refused: " + sol.reason + (last_reason.empty() ? "" : "; last rejected path: " + last_reason);
     return r;
   }
   r.ok = true;
-  r.path = CollisionChecker::interpolate(q_, sol.q, options_.path_resolution);
+  r.path = CollisionChecker::interpolate(from, sol.q, options_.path_resolution);
   return r;
 }
 

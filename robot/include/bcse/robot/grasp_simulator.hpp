@@ -65,6 +65,7 @@ struct GraspOutcome {
   std::string lifted_body;  ///< body held and lifted at the end ("" when none)
   std::string reason;
   double target_lift = 0;         ///< m the target rose
+  double lifted_height = 0;       ///< m the lifted body rose (0 when none)
   double final_opening = 0;       ///< m between the inner finger faces at the end
   bool target_touched = false;    ///< a finger touched the target while closing
   int steps = 0;

@@ -46,8 +46,11 @@ class SafeArm {
   MotionResult move_camera_to(const Pose& T_base_camera) { return move_link_to(model_->camera_link(), T_base_camera); }
   MotionResult move_grasp_to(const Pose& T_base_grasp) { return move_link_to(model_->grasp_link(), T_base_grasp); }
   /// Plans (IK + checks) without moving; the returned path is what would run.
-  MotionResult plan_link_to(const std::string& link, const Pose& T_base_link);
-  MotionResult plan_along(const std::vector<JointVector>& waypoints);
+  MotionResult plan_link_to(const std::string& link, const Pose& T_base_link) { return plan_link_from(q_, link, T_base_link); }
+  MotionResult plan_along(const std::vector<JointVector>& waypoints) { return plan_along_from(q_, waypoints); }
+  /// The same from another start, e.g. to plan a whole grasp before moving.
+  MotionResult plan_link_from(const JointVector& from, const std::string& link, const Pose& T_base_link);
+  MotionResult plan_along_from(const JointVector& from, const std::vector<JointVector>& waypoints);
 
   /// Commands this layer refused, newest last (for logs and tests).
   const std::vector<std::string>& refusals() const { return refusals_; }

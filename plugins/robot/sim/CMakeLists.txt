@@ -1,0 +1,12 @@
+# robot_driver.sim: the arm in the simulated world (bcse_robot + bcse_world).
+if(NOT TARGET bcse_robot OR NOT TARGET bcse_world)
+  message(STATUS "plugins/robot/sim: skipped (needs the robot and world components)")
+  return()
+endif()
+bcse_add_plugin(bcse_robot_sim
+  SOURCES sim_plugin.cpp sim_driver.cpp scene_conversion.cpp sim_ground_truth.cpp
+  LIBRARIES bcse_robot bcse_world)
+if(BCSE_BUILD_TESTS)
+  bcse_add_plugin_test(robot_sim_driver_test PLUGIN bcse_robot_sim
+    SOURCES sim_driver_test.cpp scene_conversion_test.cpp LABELS unit)
+endif()

@@ -1,0 +1,302 @@
+#include "sim_driver.hpp"
+
+#include "scene_conversion.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+namespace bcse::robot_sim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Gripper links that may touch the objects while the arm lifts what it holds.
+const std::vector<std::string> kGripperLinks{"gripper_base", "gripper_finger_r", "gripper_finger_l"};
+
+std::string mm(double metres) {
+  std::ostringstream s;
+  s.precision(0);
+  s << std::fixed << metres * 1000.0;
+  return s.str();
+}
+
+std::vector<fs::path> scene_files(const fs::path& p) {
+  if (!fs::is_directory(p)) return {p};
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(p)) {
+    const auto ext = e.path().extension();
+    if (e.is_regular_file() && (ext == ".yaml" || ext == ".yml")) out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+StageSpec SimRobotDriver::spec() {
+  return {
+      .type = "robot_driver.sim",
+      .description = "6-DoF arm with parallel gripper and wrist D435i in the simulated world: collision-checked "
+                     "IK and joint paths against the world's true geometry, Bullet grasp execution",
+      .params = {
+          param_path("scene", "", "scene file or folder of scene files; empty: the built-in default scene"),
+          param_path("urdf", "", "robot URDF; empty: the project's arm (robot/models/bcse_arm.urdf)"),
+          param_list("home", {0.0, -0.6, 1.6, -1.0, 1.5708, 0.0}, "IK seed for the scene's observation pose"),
+          param_double("path_resolution", 0.02, 0.001, 0.2, "rad between checked samples of a joint path"),
+          param_double("scene_padding", 0.005, 0.0, 0.05, "safety distance to the scene (m)"),
+          param_double("approach_distance", 0.08, 0.0, 0.3, "pre-grasp offset back along the approach (m)"),
+          param_double("lift_height", 0.15, 0.10, 0.4, "lift after closing (m)"),
+          param_double("finger_force", 20.0, 1.0, 50.0, "closing force per finger (N)"),
+          param_double("history_speed", 1.0, 0.1, 10.0, ">1 plays the person's motions faster (fewer frames)"),
+          param_bool("render_noise", true, "D435-like depth noise and holes"),
+          param_bool("adapt_observation_pose", true,
+                     "when the scene's camera pose is out of reach, use the nearest reachable one looking at the "
+                     "same point (logged); false: fail the episode"),
+      },
+  };
+}
+
+void SimRobotDriver::configure(const Params& p, Context& ctx) {
+  default_scene_ = p.get_string("scene").empty() ? std::string(BCSE_DEFAULT_SCENE) : p.get_string("scene");
+  const std::string urdf = p.get_string("urdf").empty() ? robot::default_robot_urdf() : p.get_string("urdf");
+  model_ = robot::RobotModel::load(urdf);
+  if (model_->camera_link().empty()) throw std::runtime_error("URDF '" + urdf + "' has no camera_color_optical_frame");
+  gripper_ = robot::GripperSpec::from_model(*model_);
+  home_ = p.get_list("home");
+  if (home_.size() != model_->dof()) throw std::runtime_error("param home needs " + std::to_string(model_->dof()) + " values");
+  motion_.path_resolution = p.get_double("path_resolution");
+  motion_.ik.solutions_to_compare = 3;  // prefer short joint motions
+  checker_options_.padding = p.get_double("scene_padding");
+  grasp_options_.approach_distance = p.get_double("approach_distance");
+  grasp_options_.lift_height = p.get_double("lift_height");
+  grasp_options_.finger_force = p.get_double("finger_force");
+  history_speed_ = p.get_double("history_speed");
+  render_noise_ = p.get_bool("render_noise");
+  adapt_observation_ = p.get_bool("adapt_observation_pose");
+  checker_ = std::make_shared<robot::CollisionChecker>(model_, checker_options_);
+  for (const auto& [a, b] : checker_->zero_pose_self_collisions()) {
+    ctx.log(LogLevel::Warn, "robot model: " + a + " and " + b + " collide at the zero pose");
+  }
+}
+
+std::vector<EpisodeSpec> SimRobotDriver::episodes(const std::string& scene, Context&) {
+  std::vector<EpisodeSpec> out;
+  for (const auto& file : scene_files(scene.empty() ? default_scene_ : scene)) {
+    const world::Scene s = world::load_scene(file);
+    for (const auto& q : s.queries) {
+      EpisodeSpec e;
+      e.scene = file.string();
+      e.query = q.id;
+      e.instruction = q.instruction;
+      out.push_back(std::move(e));
+    }
+  }
+  return out;
+}
+
+std::vector<Pose> SimRobotDriver::world_poses() const { return world_->poses(); }
+
+void SimRobotDriver::sync_checker_scene() {
+  checker_->set_scene(collision_scene(*scene_, world_poses(), held_));
+}
+
+void SimRobotDriver::reset(const EpisodeSpec& episode, Context& ctx) {
+  episode_ = episode;
+  const std::string file = episode.scene.empty() ? default_scene_ : episode.scene;
+  scene_ = std::make_shared<world::Scene>(world::load_scene(file));
+  if (episode_.query.empty() && !scene_->queries.empty()) episode_.query = scene_->queries.front().id;
+  const JointVector q_obs = observation_configuration(ctx, file);
+  world_ = std::make_unique<world::World>(*scene_);  // renders the history from the (adapted) pose
+  held_.assign(scene_->bodies.size(), false);
+  clock_ = 0;
+  frames_rendered_ = 0;
+  checker_->clear_allowed_contacts();
+  checker_->set_gripper_value(model_->gripper_limits() ? model_->gripper_limits()->upper : 0.0);
+  sync_checker_scene();
+  arm_ = std::make_unique<robot::SafeArm>(model_, checker_, q_obs, nullptr, motion_);
+
+  // The history video: the arm holds the observation pose while the person acts.
+  world::HistoryOptions h;
+  h.speed = history_speed_;
+  h.render.seed = episode.seed;
+  h.render.depth_noise = render_noise_;
+  h.render.depth_holes = render_noise_;
+  auto played = std::make_shared<world::History>(world_->play_history(h));
+  const Pose T_cam = model_->fk_camera(q_obs);
+  for (auto& f : played->video.frames) {  // the camera pose the arm really holds
+    auto frame = std::make_shared<RgbdFrame>(*f);
+    frame->T_base_camera = T_cam;
+    f = std::move(frame);
+  }
+  history_ = played;
+  clock_ = history_->video.frames.empty() ? 0.0 : history_->video.frames.back()->stamp;
+  truth_ = std::make_unique<SimGroundTruth>(scene_, history_, episode_.query);
+  sync_checker_scene();  // objects moved during the history
+}
+
+JointVector SimRobotDriver::observation_configuration(Context& ctx, const std::string& file) {
+  // The arm is placed (not moved) at the observation pose: IK, limits and collisions checked
+  // against the scene at rest (world::World settles it the same way before the history).
+  {
+    world::World initial(*scene_);
+    checker_->set_scene(collision_scene(*scene_, initial.poses()));
+  }
+  robot::IkOptions ik = motion_.ik;
+  ik.accept = [&](const JointVector& q) { return checker_->check_configuration(q).ok; };
+  const Pose wanted = scene_->T_base_camera;
+  robot::IkResult obs = model_->ik_camera(wanted, home_, ik);
+  if (obs.ok) return obs.q;
+  if (!adapt_observation_) {
+    throw std::runtime_error("scene '" + file + "': the observation pose is not reachable: " + obs.reason);
+  }
+  // The scene's camera was placed without this arm in mind: keep the point it
+  // looks at and search nearby eye positions, nearest first, image kept upright.
+  const Vec3 eye = wanted.translation(), axis = wanted.linear().col(2);
+  const Vec3 target = axis.z() < -1e-3 ? Vec3(eye - (eye.z() / axis.z()) * axis) : Vec3(eye + 0.5 * axis);
+  Vec3 forward(target.x() - eye.x(), target.y() - eye.y(), 0);
+  forward = forward.norm() > 1e-6 ? forward.normalized() : Vec3::UnitX();
+  const Vec3 left = Vec3::UnitZ().cross(forward);
+  std::vector<Vec3> offsets;
+  for (int f = -2; f <= 10; ++f)
+    for (int z = -2; z <= 4; ++z)
+      for (int l = -2; l <= 2; ++l) offsets.push_back(0.025 * (f * forward + l * left + z * Vec3::UnitZ()));
+  std::stable_sort(offsets.begin(), offsets.end(), [](const Vec3& a, const Vec3& b) { return a.norm() < b.norm(); });
+  robot::IkOptions quick = ik;
+  quick.num_seeds = 8;
+  for (const Vec3& d : offsets) {
+    const Pose T = world::look_at(eye + d, target);
+    const robot::IkResult r = model_->ik_camera(T, home_, quick);
+    if (!r.ok) continue;
+    ctx.log(LogLevel::Warn, "scene '" + file + "': observation pose not reachable by the arm (" + obs.reason +
+                                "); using the camera " + mm(d.norm()) + " mm away, looking at the same point");
+    scene_->T_base_camera = T;
+    return r.q;
+  }
+  throw std::runtime_error("scene '" + file + "': no reachable observation pose near the scene's: " + obs.reason);
+}
+
+Video SimRobotDriver::history(Context&) {
+  if (!history_) throw std::logic_error("robot_driver.sim: history() before reset()");
+  return history_->video;
+}
+
+RgbdFrame SimRobotDriver::observe(Context&) {
+  if (!world_) throw std::logic_error("robot_driver.sim: observe() before reset()");
+  const Pose T = model_->fk_camera(arm_->joints());
+  world::RenderOptions ro;
+  ro.seed = episode_.seed;
+  ro.frame_index = 1000000 + frames_rendered_++;
+  ro.depth_noise = render_noise_;
+  ro.depth_holes = render_noise_;
+  world::RenderResult r = world_->render(T, ro);
+  RgbdFrame f;
+  clock_ += 1.0;  // one simulated second per observation after the history
+  f.stamp = clock_;
+  f.color = std::move(r.color);
+  f.depth = std::move(r.depth);
+  f.intrinsics = scene_->intrinsics;
+  f.T_base_camera = T;
+  truth_->add_observation(f.stamp, std::move(r.instance), std::move(r.part));
+  return f;
+}
+
+std::optional<JointVector> SimRobotDriver::reach_camera(const Pose& T_base_camera, Context&) {
+  const auto r = arm_->plan_link_to(model_->camera_link(), T_base_camera);
+  if (!r.ok) return std::nullopt;
+  return r.path.back();
+}
+
+bcse::MotionResult SimRobotDriver::move_camera(const Pose& T_base_camera, Context& ctx) {
+  const auto r = arm_->move_camera_to(T_base_camera);
+  if (!r.ok) ctx.log(LogLevel::Info, "move_camera " + r.reason);
+  return {r.ok, r.reason};
+}
+
+bcse::MotionResult SimRobotDriver::move_joints(const std::vector<JointVector>& path, Context& ctx) {
+  const auto r = arm_->move_along(path);
+  if (!r.ok) ctx.log(LogLevel::Info, "move_joints " + r.reason);
+  return {r.ok, r.reason};
+}
+
+JointVector SimRobotDriver::joints(Context&) { return arm_->joints(); }
+
+GraspResult SimRobotDriver::grasp(const Grasp& g, Context& ctx) {
+  const std::string& link = model_->grasp_link();
+  if (!(g.width > 0) || g.width > gripper_.max_opening) {
+    return {false, false, "refused: opening " + mm(g.width) + " mm is outside (0, " + mm(gripper_.max_opening) + "] mm"};
+  }
+  // The whole grasp is planned before anything moves: pre-grasp, approach, lift.
+  checker_->clear_allowed_contacts();
+  checker_->set_gripper_value(model_->gripper_value_for_width(g.width));
+  Pose T_pre = g.T_base_grasp;
+  T_pre.translation() -= grasp_options_.approach_distance * g.T_base_grasp.linear().col(2);
+  const auto pre = arm_->plan_link_to(link, T_pre);
+  if (!pre.ok) return {false, false, "pre-grasp " + pre.reason};
+  const auto approach = arm_->plan_link_from(pre.path.back(), link, g.T_base_grasp);
+  if (!approach.ok) return {false, false, "approach " + approach.reason};
+  Pose T_lift = g.T_base_grasp;
+  T_lift.translation().z() += grasp_options_.lift_height;
+  auto allow_holding = [&] {
+    for (size_t i = 0; i < scene_->bodies.size(); ++i) {
+      if (scene_->bodies[i].kind != world::BodyKind::Object) continue;
+      for (const auto& l : kGripperLinks) checker_->allow_contact(l, scene_->bodies[i].name);
+    }
+  };
+  allow_holding();  // while lifting, the gripper touches what it holds
+  const auto lift = arm_->plan_link_from(approach.path.back(), link, T_lift);
+  checker_->clear_allowed_contacts();
+  if (!lift.ok) return {false, false, "lift " + lift.reason};
+
+  // Execute: every move is checked again by SafeArm.
+  if (const auto r = arm_->move_to_joints(pre.path.back()); !r.ok) return {false, false, "pre-grasp " + r.reason};
+  if (const auto r = arm_->move_to_joints(approach.path.back()); !r.ok) return {true, false, "approach " + r.reason};
+
+  const std::vector<Pose> before = world_poses();
+  Grasp at_arm = g;
+  at_arm.T_base_grasp = model_->fk_grasp(arm_->joints());  // where the gripper really is
+  robot::GraspSimOptions o = grasp_options_;
+  o.seed = static_cast<unsigned>(episode_.seed);
+  const auto out = robot::simulate_grasp(physics_bodies(*scene_, before, held_), "", at_arm, gripper_, o);
+
+  allow_holding();
+  const auto lifted_move = arm_->move_to_joints(lift.path.back());
+  checker_->clear_allowed_contacts();
+
+  // The world takes the simulated outcome.
+  for (const auto& [name, T] : out.final_poses) {
+    const int i = scene_->find(name);
+    if (i >= 0) world_->physics().set_pose(i, T);
+  }
+  std::string grasped;
+  if (!out.lifted_body.empty()) {
+    const int i = scene_->find(out.lifted_body);
+    held_[static_cast<size_t>(i)] = true;
+    world_->physics().hold(i);
+    const Vec3 p_body = before[static_cast<size_t>(i)].inverse() * at_arm.T_base_grasp.translation();
+    const std::string part = nearest_part(scene_->bodies[static_cast<size_t>(i)], p_body);
+    grasped = out.lifted_body + (part.empty() ? "" : "." + part);
+  }
+  truth_->set_grasped(grasped);
+  sync_checker_scene();
+  ctx.log(LogLevel::Debug, "grasp simulation: " + out.reason);
+
+  GraspResult r;
+  r.executed = true;
+  r.lifted = !out.lifted_body.empty();
+  // The method learns what a real gripper would tell it, not the object's name.
+  if (r.lifted) {
+    r.reason = "an object is held and was lifted " + mm(out.lifted_height) +
+               " mm (finger opening " + mm(out.final_opening) + " mm)";
+  } else if (out.final_opening < 1e-3) {
+    r.reason = "fingers closed on air: nothing between the fingers";
+  } else {
+    r.reason = "nothing held after the lift: the object slipped (finger opening " + mm(out.final_opening) + " mm)";
+  }
+  if (!lifted_move.ok) r.reason += "; the lift was refused: " + lifted_move.reason;
+  return r;
+}
+
+}  // namespace bcse::robot_sim
