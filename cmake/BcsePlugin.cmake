@@ -31,6 +31,9 @@ function(bcse_add_plugin name)
   endif()
   set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${out}
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  if(TARGET bcse_core)
+    install(TARGETS ${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/bcse/plugins)
+  endif()
   # A plugin that misses a symbol must fail to link, not fail at dlopen.
   if(NOT BCSE_SANITIZE)
     target_link_options(${name} PRIVATE -Wl,--no-undefined)

@@ -18,7 +18,8 @@ add_library(bcse_core SHARED
   src/harness.cpp
 )
 add_library(BeyondCSe::core ALIAS bcse_core)
-set_target_properties(bcse_core PROPERTIES OUTPUT_NAME bcse_core VERSION ${PROJECT_VERSION} SOVERSION 0)
+set_target_properties(bcse_core PROPERTIES OUTPUT_NAME bcse_core EXPORT_NAME core VERSION ${PROJECT_VERSION} SOVERSION 0)
+set_target_properties(bcse_sdk PROPERTIES EXPORT_NAME sdk)
 target_include_directories(bcse_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

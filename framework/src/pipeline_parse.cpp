@@ -42,19 +42,24 @@ struct FileDoc {
 
 class FileParser {
  public:
-  FileParser(fs::path file, Diagnostics& diags) : file_(std::move(file)), d_(diags) {}
+  FileParser(fs::path file, Diagnostics& diags, const std::string* text = nullptr)
+      : file_(std::move(file)), d_(diags), text_(text) {}
 
   FileDoc parse() {
     FileDoc doc;
     doc.file = file_;
     YAML::Node root;
     try {
-      std::ifstream in(file_);
-      if (!in) {
-        d_.error({file_.string(), 0, 0}, "cannot read pipeline file");
-        return doc;
+      if (text_) {
+        root = YAML::Load(*text_);
+      } else {
+        std::ifstream in(file_);
+        if (!in) {
+          d_.error({file_.string(), 0, 0}, "cannot read pipeline file");
+          return doc;
+        }
+        root = YAML::Load(in);
       }
-      root = YAML::Load(in);
     } catch (const YAML::Exception& e) {
       d_.error({file_.string(), e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
       return doc;
@@ -109,7 +114,9 @@ class FileParser {
                     const std::function<void(const std::string&, const YAML::Node&, const YAML::Node&)>& fn) {
     std::set<std::string> seen;
     for (auto it = map.begin(); it != map.end(); ++it) {
-      const YAML::Node& k = it->first;
+      // Copies: yaml-cpp's iterator hands out a temporary pair.
+      const YAML::Node k = (*it).first;
+      const YAML::Node v = (*it).second;
       if (!k.IsScalar()) {
         d_.error(loc(k), "expected a plain key");
         continue;
@@ -125,7 +132,7 @@ class FileParser {
         d_.error(loc(k), "unknown " + what + " '" + key + "'" + did_you_mean(key, allowed) + "; expected one of " + list);
         continue;
       }
-      fn(key, k, it->second);
+      fn(key, k, v);
     }
   }
 
@@ -339,6 +346,7 @@ class FileParser {
 
   fs::path file_;
   Diagnostics& d_;
+  const std::string* text_;
 };
 
 void merge(Pipeline& p, FileDoc&& doc, Diagnostics& d) {
@@ -443,7 +451,8 @@ StageDecl* Pipeline::stage(const std::string& n) {
   return nullptr;
 }
 
-Pipeline parse_pipeline(const fs::path& file, const std::vector<Override>& overrides) {
+namespace {
+Pipeline parse_chain(const fs::path& file, const std::vector<Override>& overrides, const std::string* text) {
   Diagnostics d;
   Pipeline p;
   p.file = file;
@@ -463,13 +472,13 @@ Pipeline parse_pipeline(const fs::path& file, const std::vector<Override>& overr
       d.error(*from, "'extends' cycle: " + chain + current.string());
       break;
     }
-    if (!fs::exists(current, ec)) {
+    if (!(text && p.chain.empty()) && !fs::exists(current, ec)) {
       d.error(from ? *from : Loc{current.string(), 0, 0},
               from ? "extended file '" + current.string() + "' does not exist" : "pipeline file does not exist");
       break;
     }
     p.chain.push_back(current);
-    FileParser fp(current, d);
+    FileParser fp(current, d, p.chain.size() == 1 ? text : nullptr);
     docs.push_back(fp.parse());
     if (!docs.back().extends) break;
     from = docs.back().extends->second;
@@ -482,6 +491,13 @@ Pipeline parse_pipeline(const fs::path& file, const std::vector<Override>& overr
   for (const auto& o : overrides) apply_override(p, o, p.override_errors);
   return p;
 }
+}  // namespace
+
+Pipeline parse_pipeline(const fs::path& file, const std::vector<Override>& overrides) {
+  return parse_chain(file, overrides, nullptr);
+}
+
+Pipeline parse_pipeline_text(const std::string& text, const fs::path& file) { return parse_chain(file, {}, &text); }
 
 Pipeline load_pipeline(const fs::path& file, const Registry& registry, const std::vector<Override>& overrides) {
   Pipeline p = parse_pipeline(file, overrides);

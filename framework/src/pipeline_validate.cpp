@@ -127,7 +127,8 @@ void resolve_params(StageDecl& st, Diagnostics& d) {
   for (const auto& spec : specs) values[spec.name] = spec.default_value;
   for (const auto& [name, kv] : st.params) {
     const auto& [key_loc, raw] = kv;
-    auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == name; });
+    const std::string& wanted = name;  // clang 14 cannot capture structured bindings
+    auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == wanted; });
     if (it == specs.end()) {
       std::string list;
       for (const auto& s : specs) list += (list.empty() ? "" : ", ") + s.name;

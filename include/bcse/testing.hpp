@@ -24,7 +24,7 @@ class BCSE_API StageHarness {
       StageSpec spec;
       void add_stage(StageSpec s, StageFactory) override { spec = std::move(s); }
     } c;
-    c.add<S>(S::spec());
+    c.template add<S>(S::spec());
     return StageHarness(c.spec, std::make_unique<S>(), overrides, seed);
   }
 

@@ -91,6 +91,9 @@ struct Override {
 /// with every problem found.
 Pipeline parse_pipeline(const std::filesystem::path& file, const std::vector<Override>& overrides = {});
 
+/// The same, for pipeline text that claims to come from `file` (fuzzing, tests).
+Pipeline parse_pipeline_text(const std::string& text, const std::filesystem::path& file);
+
 /// Checks a parsed pipeline against the registry and resolves params, port
 /// bindings and value types. Throws LoadError with every problem found.
 void validate_pipeline(Pipeline& p, const Registry& registry);

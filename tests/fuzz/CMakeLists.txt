@@ -1,0 +1,5 @@
+# Built only with clang (-DBCSE_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++).
+add_executable(pipeline_fuzz pipeline_fuzz.cpp)
+target_compile_options(pipeline_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_options(pipeline_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_libraries(pipeline_fuzz PRIVATE bcse_core)
