@@ -10,6 +10,11 @@ add_executable(bcse
   bcse/cmd_run.cpp
 )
 target_link_libraries(bcse PRIVATE bcse_core CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+if(TARGET bcse_world)
+  target_sources(bcse PRIVATE bcse/cmd_scene.cpp)
+  target_link_libraries(bcse PRIVATE bcse_world)
+  target_compile_definitions(bcse PRIVATE BCSE_HAVE_WORLD)
+endif()
 target_compile_definitions(bcse PRIVATE BCSE_VERSION="${PROJECT_VERSION}"
   BCSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(bcse PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

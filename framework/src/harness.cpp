@@ -17,7 +17,12 @@ struct StageHarness::Ctx : Context {
   std::uint64_t seed() const override { return base_seed * 6364136223846793005ull + episode; }
   void log(LogLevel, std::string_view m) const override { std::clog << "[" << name << "] " << m << "\n"; }
   std::filesystem::path output_dir() const override { return std::filesystem::temp_directory_path(); }
-  const GroundTruth* ground_truth() override { return nullptr; }
+  const GroundTruth* truth = nullptr;
+  int truth_reads = 0;
+  const GroundTruth* ground_truth() override {
+    ++truth_reads;
+    return truth;
+  }
   RobotDriver* robot() override { return nullptr; }
 };
 
@@ -61,6 +66,8 @@ StageHarness::~StageHarness() = default;
 StageHarness::StageHarness(StageHarness&&) noexcept = default;
 
 Context& StageHarness::context() { return *ctx_; }
+void StageHarness::set_ground_truth(const GroundTruth* truth) { ctx_->truth = truth; }
+int StageHarness::ground_truth_reads() const { return ctx_->truth_reads; }
 
 void StageHarness::reset(const EpisodeSpec& episode) {
   ctx_->episode = static_cast<std::uint64_t>(episode.index);

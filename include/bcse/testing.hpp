@@ -2,6 +2,7 @@
 // against its declaration, run one op on named inputs, read the outputs.
 #pragma once
 
+#include "bcse/ground_truth.hpp"
 #include "bcse/plugin.hpp"
 
 #include <map>
@@ -35,6 +36,9 @@ class BCSE_API StageHarness {
   std::map<std::string, Value> run(const std::string& op, const std::map<std::string, Value>& inputs = {});
   Stage& stage() { return *stage_; }
   Context& context();
+  /// What ctx.ground_truth() returns (nullptr by default), and how often it was read.
+  void set_ground_truth(const GroundTruth* truth);
+  int ground_truth_reads() const;
 
   StageHarness(StageHarness&&) noexcept;
 

@@ -1,0 +1,50 @@
+#include "localization.hpp"
+
+#include <bcse/ground_truth.hpp>
+#include <bcse/testing.hpp>
+#include <gtest/gtest.h>
+
+using namespace bcse;
+
+namespace {
+// A 10 x 4 x 2 cm box at (0.5, 0, 0.1), turned 90 degrees about z.
+class OneBox : public GroundTruth {
+ public:
+  EventRecord events() const override { return {}; }
+  std::string target() const override { return "cup"; }
+  OrientedBox3 target_box() const override {
+    OrientedBox3 b;
+    b.center = Vec3(0.5, 0, 0.1);
+    b.rotation = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
+    b.extents = Vec3(0.10, 0.04, 0.02);
+    return b;
+  }
+  int mask_id(const std::string&) const override { return 0; }
+  std::optional<MaskImage> instance_mask(double) const override { return std::nullopt; }
+  std::optional<MaskImage> part_mask(double) const override { return std::nullopt; }
+  std::string grasped() const override { return ""; }
+};
+
+std::map<std::string, Value> at(double x, double y, bool valid = true) {
+  return {{"point", Value::make(Vec3(x, y, 0.1))}, {"valid", Value::make(valid)}};
+}
+}  // namespace
+
+TEST(LocalizationMetric, InsideTheRotatedBoxOnly) {
+  OneBox gt;
+  auto h = bcse::testing::StageHarness::of<metric::Localization>();
+  h.set_ground_truth(&gt);
+  // Rotated: the 10 cm side runs along y.
+  EXPECT_TRUE(h.run("check", at(0.5, 0.04)).at("inside").as<bool>());
+  EXPECT_FALSE(h.run("check", at(0.54, 0.0)).at("inside").as<bool>());
+  EXPECT_NEAR(h.run("check", at(0.5, 0.04)).at("distance").as<double>(), 0.04, 1e-12);
+  EXPECT_FALSE(h.run("check", at(0.5, 0.0, false)).at("inside").as<bool>());
+  EXPECT_EQ(h.run("check", at(0.5, 0.0, false)).at("distance").as<double>(), -1.0);
+}
+
+TEST(LocalizationMetric, MarginWidensTheBox) {
+  OneBox gt;
+  auto h = bcse::testing::StageHarness::of<metric::Localization>({{"margin", "0.03"}});
+  h.set_ground_truth(&gt);
+  EXPECT_TRUE(h.run("check", at(0.54, 0.0)).at("inside").as<bool>());
+}
