@@ -19,7 +19,7 @@ add_library(bcse_world SHARED
   src/ground_truth.cpp
   src/image_io.cpp
   src/replay.cpp
-  #src/generator.cpp
+  src/generator.cpp
   src/outputs.cpp
 )
 add_library(BeyondCSe::world ALIAS bcse_world)
@@ -44,3 +44,5 @@ endif()
 # Developer tool behind `bcse scene render` until the CLI calls render_scene_outputs itself.
 add_executable(world_render tools/render_demo.cpp)
 target_link_libraries(world_render PRIVATE bcse_world)
+add_executable(world_generate tools/generate_demo.cpp)
+target_link_libraries(world_generate PRIVATE bcse_world)

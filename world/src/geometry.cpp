@@ -89,12 +89,12 @@ TriangleMesh tessellate(const Primitive& p, int segments) {
       break;
     }
     case PrimitiveKind::Sphere:
-      local = lathe(arc(p.radius, 0, 0, std::numbers::pi, n / 2), n);
+      local = lathe(arc(p.radius, 0, 0, std::numbers::pi, n), n);
       break;
     case PrimitiveKind::Capsule: {
       const double half = std::max(0.0, 0.5 * p.height - p.radius);
-      Profile prof = arc(p.radius, -half, 0, std::numbers::pi / 2, n / 4);
-      Profile top = arc(p.radius, half, std::numbers::pi / 2, std::numbers::pi, n / 4);
+      Profile prof = arc(p.radius, -half, 0, std::numbers::pi / 2, n / 2);
+      Profile top = arc(p.radius, half, std::numbers::pi / 2, std::numbers::pi, n / 2);
       prof.insert(prof.end(), top.begin(), top.end());
       local = lathe(prof, n);
       break;

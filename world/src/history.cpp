@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <functional>
+#include <optional>
 
 namespace bcse::world {
 
@@ -149,8 +150,34 @@ History World::play_history(const HistoryOptions& opt) {
     move_hand(H_rest, H_pre, 0.5);
     move_hand(H_pre, H_grasp, 0.25);
     carry(P0, O_lift, 0.3);
-    carry(O_lift, O_above, 0.6);
-    carry(O_above, Pd, 0.3);
+    // Under a roof (a shelf board) the object goes in sideways through a free side.
+    const Eigen::AlignedBox3d boxd = detail::world_bounds(body, Pd);
+    const Vec3 cd = boxd.center();
+    const bool roofed = !physics_->ray_test_all(Vec3(cd.x(), cd.y(), boxd.max().z() + 0.002), Vec3(cd.x(), cd.y(), 2.0)).empty();
+    std::optional<Vec3> side;
+    if (roofed) {
+      for (const Vec3& dir : {Vec3(0, -1, 0), Vec3(0, 1, 0), Vec3(-1, 0, 0), Vec3(1, 0, 0)}) {
+        const Vec3 out = cd + 0.3 * dir;
+        const bool path_free = !physics_->ray_test(cd, out) && !physics_->ray_test(cd + Vec3(0, 0, 0.4 * boxd.sizes().z()), out + Vec3(0, 0, 0.4 * boxd.sizes().z()));
+        const bool open_above = physics_->ray_test_all(Vec3(out.x(), out.y(), boxd.max().z() + 0.002), Vec3(out.x(), out.y(), 2.0)).empty();
+        if (path_free && open_above) {
+          side = 0.3 * dir;
+          break;
+        }
+      }
+    }
+    if (side) {
+      Pose O_side = Pd;
+      O_side.translation() += *side;
+      Pose O_side_up = O_side;
+      O_side_up.translation().z() = O_above.translation().z();
+      carry(O_lift, O_side_up, 0.6);
+      carry(O_side_up, O_side, 0.3);
+      carry(O_side, Pd, 0.4);
+    } else {
+      carry(O_lift, O_above, 0.6);
+      carry(O_above, Pd, 0.3);
+    }
     physics_->release(obj, Pd);
     Pose H_up = hand;
     H_up.translation().z() += 0.08;

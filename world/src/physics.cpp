@@ -6,6 +6,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -210,6 +211,28 @@ std::optional<RayHit> PhysicsWorld::ray_test(const Vec3& from, const Vec3& to) c
   h.normal = Vec3(cb.m_hitNormalWorld.x(), cb.m_hitNormalWorld.y(), cb.m_hitNormalWorld.z());
   h.body = cb.m_collisionObject ? cb.m_collisionObject->getUserIndex() : -1;
   return h;
+}
+
+std::vector<RayHit> PhysicsWorld::ray_test_all(const Vec3& from, const Vec3& to) const {
+  std::vector<RayHit> out;
+  // One pass each way: a ray reports where it enters each solid, so the return pass gives the exits.
+  for (int pass = 0; pass < 2; ++pass) {
+    const Vec3 f = pass == 0 ? from : to, t = pass == 0 ? to : from;
+    const btVector3 a(f.x(), f.y(), f.z()), b(t.x(), t.y(), t.z());
+    btCollisionWorld::AllHitsRayResultCallback cb(a, b);
+    impl_->world.rayTest(a, b, cb);
+    for (int i = 0; i < cb.m_hitPointWorld.size(); ++i) {
+      RayHit h;
+      h.point = Vec3(cb.m_hitPointWorld[i].x(), cb.m_hitPointWorld[i].y(), cb.m_hitPointWorld[i].z());
+      h.normal = Vec3(cb.m_hitNormalWorld[i].x(), cb.m_hitNormalWorld[i].y(), cb.m_hitNormalWorld[i].z());
+      h.body = cb.m_collisionObjects[i]->getUserIndex();
+      out.push_back(h);
+    }
+  }
+  std::sort(out.begin(), out.end(), [&](const RayHit& x, const RayHit& y) {
+    return (x.point - from).squaredNorm() < (y.point - from).squaredNorm();
+  });
+  return out;
 }
 
 void* PhysicsWorld::bullet_world() { return &impl_->world; }

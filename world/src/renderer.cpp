@@ -72,6 +72,7 @@ struct Renderer::Impl {
     RBody b;
     b.instance_id = instance_id;
     b.scene = rtcNewScene(device);
+    rtcSetSceneFlags(b.scene, RTC_SCENE_FLAG_ROBUST);  // watertight: no leaks along shared triangle edges
     for (std::size_t i = 0; i < parts.size(); ++i) {
       PartGeom g;
       TriangleMesh m;
@@ -141,6 +142,7 @@ Renderer::Renderer(const Scene& scene) : impl_(std::make_unique<Impl>()) {
   impl_->device = rtcNewDevice(nullptr);
   if (!impl_->device) throw std::runtime_error("Embree: cannot create a device");
   impl_->top = rtcNewScene(impl_->device);
+  rtcSetSceneFlags(impl_->top, RTC_SCENE_FLAG_ROBUST);
   impl_->lights = scene.lights;
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     const Body& b = scene.bodies[i];
@@ -263,7 +265,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
         }
         RTCIntersectContext ctx;
         rtcInitIntersectContext(&ctx);
-        ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+        ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
         rtcIntersect16(valid, top, &ctx, &rh);
 
         // Shadow rays towards the main light from every hit.

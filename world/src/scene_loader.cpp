@@ -48,7 +48,7 @@ std::string expected_one_of(const std::string& got, const std::vector<std::strin
     const std::size_t d = edit_distance(got, k);
     if (d < bd) bd = d, best = k;
   }
-  if (!best.empty() && bd <= std::max<std::size_t>(2, got.size() / 3)) return "expected '" + best + "' (did you mean it? known: " + join(known) + ")";
+  if (!best.empty() && bd <= std::max<std::size_t>(2, got.size() / 3)) return "expected '" + best + "' (the nearest known name)";
   return "expected one of: " + join(known);
 }
 
@@ -249,13 +249,13 @@ ShapeSpec read_shape(Reader& r, const YAML::Node& n, const std::string& ctx, con
         scale = Vec3((*sc)[0], (*sc)[1], (*sc)[2]);
       }
       if (!std::filesystem::exists(path)) {
-        r.error(n["file"].Mark(), "mesh file '" + path.string() + "' of " + ctx + " does not exist",
+        r.error(n["file"].Mark(), "mesh file '" + *f + "' of " + ctx + " does not exist",
                 "expected an OBJ, STL or PLY file (relative to the scene file)");
       } else {
         try {
           s.mesh = detail::load_mesh_file(path, scale);
         } catch (const std::exception& e) {
-          r.error(n["file"].Mark(), "mesh file '" + path.string() + "' of " + ctx + " cannot be read (" + e.what() + ")",
+          r.error(n["file"].Mark(), "mesh file '" + *f + "' of " + ctx + " cannot be read (" + e.what() + ")",
                   "expected an OBJ, STL or PLY file with triangles");
         }
       }
@@ -329,12 +329,12 @@ Material default_material(const std::string& name, BodyKind kind) {
 void read_body(Reader& r, const YAML::Node& n, BodyKind kind, Scene& scene, std::set<std::string>& names) {
   const char* what = kind == BodyKind::Object ? "object" : "occluder";
   if (!r.is_map(n, what)) return;
-  r.check_keys(n, with({"name", "type", "position", "yaw", "rpy", "mass", "friction", "material", "parts"}, kShapeKeys), what);
   Body b;
   b.kind = kind;
   b.where = Reader::pos(n);
   b.name = r.text(n, "name", what, true).value_or("");
   const std::string ctx = std::string(what) + " '" + b.name + "'";
+  r.check_keys(n, with({"name", "type", "position", "yaw", "rpy", "mass", "friction", "material", "parts"}, kShapeKeys), ctx);
   if (!b.name.empty() && (b.name.find('.') != std::string::npos))
     r.error(n["name"].Mark(), ctx + " has a '.' in its name", "expected a name without '.' (it separates parts)");
   if (!b.name.empty() && !names.insert(b.name).second) r.error(n["name"].Mark(), "duplicate name '" + b.name + "'", "expected unique names");

@@ -2,6 +2,8 @@
 
 #include <bcse/world/world.hpp>
 
+#include <algorithm>
+
 namespace bcse::world {
 
 namespace detail {
@@ -13,6 +15,27 @@ Eigen::AlignedBox3d world_bounds(const Body& b, const Pose& T) {
   return out;
 }
 
+// Lowest surface at (x, y) with `clearance_h` of free space above it: the table, a basket floor, the
+// floor under a shelf board, or the top of whatever already stands there.
+static double free_support(const PhysicsWorld& physics, const Eigen::Vector2d& p, double clearance_h) {
+  const auto hits = physics.ray_test_all(Vec3(p.x(), p.y(), 2.0), Vec3(p.x(), p.y(), -0.2));
+  std::vector<double> up{0.0}, down;  // the table top is always a candidate
+  for (const auto& h : hits) {
+    if (h.normal.z() > 0.3) up.push_back(h.point.z());
+    else if (h.normal.z() < -0.3) down.push_back(h.point.z());
+  }
+  std::sort(up.begin(), up.end());
+  for (double u : up) {
+    if (u < -0.003) continue;
+    bool fits = true;
+    for (double d : down)
+      if (d > u - 0.003 && d < u + clearance_h) fits = false;
+    // A surface that is itself inside a solid (an up face below a down face within it) is not free.
+    if (fits) return u;
+  }
+  return up.back();
+}
+
 double support_height(const PhysicsWorld& physics, const Eigen::AlignedBox3d& box, Footprint f) {
   std::vector<Eigen::Vector2d> pts;
   const Eigen::Vector2d c = box.center().head<2>();
@@ -21,9 +44,9 @@ double support_height(const PhysicsWorld& physics, const Eigen::AlignedBox3d& bo
   if (f != Footprint::Centre)
     for (int sx : {-1, 1})
       for (int sy : {-1, 1}) pts.push_back(c + Eigen::Vector2d(sx * h.x(), sy * h.y()));
+  const double height = box.max().z() - box.min().z();
   double z = 0;
-  for (const auto& p : pts)
-    if (auto hit = physics.ray_test(Vec3(p.x(), p.y(), 2.0), Vec3(p.x(), p.y(), -0.5))) z = std::max(z, hit->point.z());
+  for (const auto& p : pts) z = std::max(z, free_support(physics, p, height + 0.005));
   return z;
 }
 

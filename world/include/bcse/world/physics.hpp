@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 namespace bcse::world {
 
@@ -38,6 +39,10 @@ class PhysicsWorld {
 
   /// First hit along the segment, ignoring held bodies.
   std::optional<RayHit> ray_test(const Vec3& from, const Vec3& to) const;
+
+  /// Every surface crossed by the segment, both faces of each solid: `point.z` and `normal` per hit,
+  /// sorted from `from` to `to`. Held bodies are ignored.
+  std::vector<RayHit> ray_test_all(const Vec3& from, const Vec3& to) const;
 
   /// The btMultiBodyDynamicsWorld* behind this world, for a robot that adds its own bodies.
   /// Collision objects of scene bodies carry their body index as user index.

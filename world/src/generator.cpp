@@ -1,0 +1,427 @@
+// Procedural scene generator. A candidate scene is written as YAML, loaded back through the
+// validating loader, played, and kept only if its queries see (or miss) their targets as the
+// kind demands; otherwise the next attempt is drawn.
+#include <bcse/world/ground_truth.hpp>
+#include <bcse/world/outputs.hpp>
+#include <bcse/world/world.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+namespace bcse::world {
+
+SceneKind parse_scene_kind(const std::string& kind) {
+  if (kind == "visible") return SceneKind::Visible;
+  if (kind == "occluded") return SceneKind::Occluded;
+  if (kind == "heavy_occlusion") return SceneKind::HeavyOcclusion;
+  throw std::invalid_argument("unknown scene kind '" + kind + "', expected visible, occluded or heavy_occlusion");
+}
+
+const char* to_string(SceneKind kind) {
+  switch (kind) {
+    case SceneKind::Visible: return "visible";
+    case SceneKind::Occluded: return "occluded";
+    case SceneKind::HeavyOcclusion: return "heavy_occlusion";
+  }
+  return "?";
+}
+
+namespace {
+
+struct Rng {
+  std::mt19937_64 g;
+  explicit Rng(std::uint64_t seed) : g(seed) {}
+  // Our own mapping from raw bits: std distributions differ between standard libraries.
+  double uniform(double a, double b) { return a + (b - a) * (static_cast<double>(g() >> 11) / 9007199254740992.0); }
+  int index(int n) { return static_cast<int>(g() % static_cast<std::uint64_t>(n)); }
+};
+
+struct Colour {
+  const char* name;
+  int r, g, b;
+};
+const Colour kColours[] = {{"red", 200, 40, 40},   {"blue", 40, 70, 200},  {"green", 40, 160, 60}, {"yellow", 230, 200, 40},
+                           {"orange", 240, 130, 30}, {"purple", 140, 60, 170}, {"white", 225, 225, 220}, {"pink", 235, 110, 170}};
+
+const char* kKinds[] = {"mug", "cup", "flower", "ball", "can", "block", "pear"};
+
+struct Obj {
+  std::string name, kind;
+  Colour colour;
+  double x = 0, y = 0, yaw = 0, radius = 0;  // radius: footprint for spacing
+  std::string yaml;                          // type-specific keys
+  bool container() const { return kind == "mug" || kind == "cup"; }
+  std::vector<std::string> parts() const {
+    if (kind == "mug") return {"handle"};
+    if (kind == "flower") return {"stem", "blossom"};
+    return {};
+  }
+};
+
+struct Occ {
+  std::string name, yaml;
+  double x = 0, y = 0, radius = 0;
+};
+
+struct Ev {
+  std::string action, object, other;
+  std::optional<Eigen::Vector2d> to;
+};
+
+struct Q {
+  std::string id, instruction, target;
+  bool visible = true;
+};
+
+Obj make_object(Rng& r, const std::string& kind, const Colour& c, int serial) {
+  Obj o;
+  o.kind = kind;
+  o.colour = c;
+  o.name = std::string(c.name) + "_" + kind + (serial ? "_" + std::to_string(serial) : "");
+  o.yaw = std::round(r.uniform(-180, 180));
+  std::ostringstream y;
+  auto tex = [&](const char* t, double s) {
+    y << ", material: {color: [" << c.r << ", " << c.g << ", " << c.b << "], color2: [" << c.r / 2 + 100 << ", "
+      << c.g / 2 + 100 << ", " << c.b / 2 + 100 << "], texture: " << t << ", scale: " << s << "}";
+  };
+  if (kind == "mug" || kind == "cup") {
+    const double rad = std::round(r.uniform(0.036, 0.046) * 1000) / 1000, h = std::round(r.uniform(0.08, 0.1) * 1000) / 1000;
+    y << "type: " << kind << ", radius: " << rad << ", height: " << h << ", thickness: 0.006, mass: 0.25";
+    tex(kind == "mug" ? "dots" : "stripes", 0.015);
+    o.radius = rad + (kind == "mug" ? 0.03 : 0.0);
+  } else if (kind == "flower") {
+    y << "type: flower, length: " << std::round(r.uniform(0.16, 0.2) * 1000) / 1000 << ", radius: 0.024, mass: 0.05";
+    tex("dots", 0.008);
+    o.radius = 0.12;
+  } else if (kind == "ball") {
+    y << "type: sphere, radius: " << std::round(r.uniform(0.024, 0.032) * 1000) / 1000 << ", mass: 0.1";
+    tex("checker", 0.012);
+    o.radius = 0.035;
+  } else if (kind == "can") {
+    y << "type: cylinder, radius: 0.03, height: " << std::round(r.uniform(0.08, 0.11) * 1000) / 1000 << ", mass: 0.2";
+    tex("stripes", 0.02);
+    o.radius = 0.035;
+  } else if (kind == "block") {
+    const double s = std::round(r.uniform(0.045, 0.06) * 1000) / 1000;
+    y << "type: box, size: [" << s << ", " << s << ", " << s << "], mass: 0.12";
+    tex("checker", 0.015);
+    o.radius = 0.045;
+  } else {
+    y << "type: mesh, file: meshes/pear.obj, mass: 0.18";
+    tex("noise", 0.01);
+    o.radius = 0.04;
+  }
+  o.yaml = y.str();
+  return o;
+}
+
+const char* ordinal(std::size_t i, std::size_t n) {
+  static const char* words[] = {"first", "second", "third", "fourth"};
+  if (i + 1 == n && n > 1) return "last";
+  return words[std::min<std::size_t>(i, 3)];
+}
+
+std::string verb(const Ev& e) {
+  if (e.action == "put_into") return "put into the " + e.other.substr(0, e.other.find('_'));
+  if (e.action == "cover") return "used to cover something";
+  return "moved";
+}
+
+struct Candidate {
+  std::string yaml;
+  std::vector<Q> queries;
+};
+
+class Builder {
+ public:
+  Builder(std::uint64_t seed, std::uint64_t attempt, SceneKind kind) : r_(seed * 7919 + attempt), kind_(kind), seed_(seed) {}
+
+  Candidate build() {
+    switch (kind_) {
+      case SceneKind::Visible: visible(); break;
+      case SceneKind::Occluded: occluded(); break;
+      case SceneKind::HeavyOcclusion: heavy(); break;
+    }
+    return {emit(), queries_};
+  }
+
+ private:
+  bool free_at(double x, double y, double rad) const {
+    for (const auto& o : objs_)
+      if (std::hypot(o.x - x, o.y - y) < o.radius + rad + 0.02) return false;
+    for (const auto& o : occs_)
+      if (std::hypot(o.x - x, o.y - y) < o.radius + rad + 0.02) return false;
+    for (const auto& d : taken_)
+      if ((d - Eigen::Vector2d(x, y)).norm() < rad + 0.08) return false;
+    return true;
+  }
+
+  // A free spot in the camera's view of the table.
+  Eigen::Vector2d spot(double rad, double x0 = 0.36, double x1 = 0.7, double y0 = -0.22, double y1 = 0.22) {
+    for (int i = 0; i < 200; ++i) {
+      const double x = r_.uniform(x0, x1), y = r_.uniform(y0, y1);
+      if (free_at(x, y, rad)) return {x, y};
+    }
+    throw std::runtime_error("no free spot");
+  }
+
+  void place(Obj o, double x0 = 0.36, double x1 = 0.7) {
+    const auto p = spot(o.radius, x0, x1);
+    o.x = p.x();
+    o.y = p.y();
+    objs_.push_back(o);
+  }
+
+  // Two of one kind (the distractor) and singles of others.
+  void add_objects(const std::vector<std::string>& pairs, int singles) {
+    int c = r_.index(8);
+    for (const auto& k : pairs)
+      for (int i = 0; i < 2; ++i) place(make_object(r_, k, kColours[c++ % 8], 0));
+    for (int i = 0; i < singles; ++i) {
+      std::string k = kKinds[r_.index(7)];
+      bool used = false;
+      for (const auto& o : objs_) used |= o.kind == k;
+      if (used) continue;
+      place(make_object(r_, k, kColours[c++ % 8], 0));
+    }
+  }
+
+  Obj& obj(const std::string& kind, int which = 0) {
+    int n = 0;
+    for (auto& o : objs_)
+      if (o.kind == kind && n++ == which) return o;
+    throw std::logic_error("no " + kind);
+  }
+
+  void move_event(const Obj& o, const Eigen::Vector2d& to) {
+    events_.push_back({"pick_and_place", o.name, "", to});
+    taken_.push_back(to);
+  }
+
+  void query_about(std::size_t ev, bool visible, bool part) {
+    const Ev& e = events_[ev];
+    const Obj* o = nullptr;
+    for (const auto& x : objs_)
+      if (x.name == e.object) o = &x;
+    std::size_t order = 0, n = 0;
+    for (std::size_t i = 0; i < events_.size(); ++i)
+      if (events_[i].action == e.action) (i < ev ? ++order : 0), ++n;
+    std::string what = o->kind, target = o->name;
+    const auto parts = o->parts();
+    if (part && !parts.empty()) {
+      what = "the " + parts[0] + " of the " + o->kind;
+      target += "." + parts[0];
+    } else {
+      what = "the " + o->kind;
+    }
+    const std::string when = e.action == "pick_and_place" ? std::string("that was ") + ordinal(order, n) + " moved"
+                                                           : "that was " + verb(e);
+    Q q;
+    q.id = "q" + std::to_string(queries_.size() + 1);
+    q.instruction = "pick up " + what + " " + when;
+    q.target = target;
+    q.visible = visible;
+    queries_.push_back(q);
+  }
+
+  void visible() {
+    add_objects({r_.index(2) ? "mug" : "flower", r_.index(2) ? "cup" : "ball"}, 1);
+    const std::size_t want = 2 + seed_ % 2;
+    const int n_events = static_cast<int>(want);
+    std::vector<int> order;
+    for (std::size_t i = 0; i < objs_.size(); ++i) order.push_back(static_cast<int>(i));
+    for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[r_.index(static_cast<int>(i))]);
+    for (int i = 0; i < n_events && i < static_cast<int>(order.size()); ++i) {
+      const Obj& o = objs_[order[i]];
+      move_event(o, spot(o.radius, 0.36, 0.66, -0.16, 0.16));
+    }
+    for (std::size_t i = 0; i < events_.size() && queries_.size() < want; ++i) query_about(i, true, i % 2 == 1);
+  }
+
+  void wall(const std::string& name, double x, double y, double len, double h) {
+    Occ w;
+    w.name = name;
+    w.x = x;
+    w.y = y;
+    w.radius = 0.02;
+    std::ostringstream s;
+    s << "type: wall, size: [0.02, " << len << ", " << h << "], position: [" << x << ", " << y << "]"
+      << ", material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}";
+    w.yaml = s.str();
+    occs_.push_back(w);
+  }
+
+  void occluded() {
+    // Two walls across the view; targets end up right behind them, distractors stay in front.
+    const double h = std::round(r_.uniform(0.18, 0.22) * 100) / 100;
+    const double xw = std::round(r_.uniform(0.6, 0.66) * 100) / 100;
+    wall("wall_left", xw, 0.14, 0.24, h);
+    wall("wall_right", xw + 0.03, -0.14, 0.24, h);
+    const std::vector<std::string> kinds{"mug", "flower", "ball", "can", "block", "pear", "cup"};
+    const std::string a = kinds[r_.index(3)], b = kinds[3 + r_.index(4)];
+    int c = r_.index(8);
+    for (const auto& k : {a, a, b, b}) place(make_object(r_, k, kColours[c++ % 8], 0), 0.36, 0.5);
+    // Targets: one of each pair, carried behind a wall; the other of the pair is moved in front.
+    const Obj ta = obj(a, r_.index(2)), tb = obj(b, r_.index(2));
+    const double gap = 0.07;
+    const double side = r_.index(2) ? 1.0 : -1.0;
+    move_event(ta, {xw + (side > 0 ? 0 : 0.03) + gap + 0.01, side * 0.14 + r_.uniform(-0.02, 0.02)});
+    for (const auto& o : objs_)
+      if (o.kind == a && o.name != ta.name) {
+        move_event(o, spot(o.radius, 0.36, 0.5));
+        break;
+      }
+    move_event(tb, {xw + (side > 0 ? 0.03 : 0) + gap, -side * 0.14 + r_.uniform(-0.02, 0.02)});
+    query_about(0, false, true);
+    query_about(2, false, false);
+  }
+
+  void heavy() {
+    // S1..S4: under a shelf roof (blind from above), closed towards the camera; variants add a back
+    // board, a basket under the roof, or a second level.
+    const int variant = static_cast<int>(seed_ % 4);
+    Occ s;
+    s.name = "shelf";
+    s.x = 0.62;
+    s.y = r_.index(2) ? 0.1 : -0.1;
+    s.radius = 0.13;
+    const double height = variant == 3 ? 0.26 : 0.16;
+    std::ostringstream y;
+    y << "type: shelf, size: [0.26, 0.24, " << height << "], thickness: 0.012, levels: " << (variant == 3 ? 2 : 1)
+      << ", back: " << (variant == 1 ? "true" : "false") << ", yaw: 90, position: [" << s.x << ", " << s.y << "]"
+      << ", material: {color: [160, 120, 80], color2: [120, 85, 55], texture: wood, scale: 0.03}";
+    s.yaml = y.str();
+    occs_.push_back(s);
+    if (variant == 2) {
+      Occ b;
+      b.name = "basket";
+      b.x = s.x;
+      b.y = s.y;
+      b.radius = 0;
+      b.yaml = "type: basket, size: [0.14, 0.14, 0.06], thickness: 0.006, position: [" + std::to_string(s.x) + ", " +
+               std::to_string(s.y) + "], material: {color: [150, 110, 60], color2: [110, 75, 40], texture: checker, scale: 0.012}";
+      occs_.push_back(b);
+    }
+    const std::vector<std::string> small{"ball", "can", "block", "pear"};
+    const std::string k = small[r_.index(4)];
+    int c = r_.index(8);
+    for (int i = 0; i < 2; ++i) place(make_object(r_, k, kColours[c++ % 8], 0), 0.32, 0.5);
+    place(make_object(r_, r_.index(2) ? "mug" : "flower", kColours[c++ % 8], 0), 0.32, 0.5);
+    const Obj target = obj(k, r_.index(2));
+    if (variant == 2) events_.push_back({"put_into", target.name, "basket", std::nullopt});
+    else move_event(target, {s.x, s.y});
+    const Obj& other = objs_.back();
+    move_event(other, spot(other.radius, 0.32, 0.5));
+    query_about(0, false, false);
+  }
+
+  std::string emit() const {
+    std::ostringstream y;
+    y << "# generated by bcse::world::generate_scene(seed " << seed_ << ", " << to_string(kind_) << ")\n";
+    y << "name: " << to_string(kind_) << "_" << seed_ << "\nseed: " << seed_ << "\nfps: 15\n";
+    y << "table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}\n";
+    y << "camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}\n";
+    if (!occs_.empty()) {
+      y << "occluders:\n";
+      for (const auto& o : occs_) y << "  - {name: " << o.name << ", " << o.yaml << "}\n";
+    }
+    y << "objects:\n";
+    for (const auto& o : objs_)
+      y << "  - {name: " << o.name << ", " << o.yaml << ", position: [" << o.x << ", " << o.y << "], yaw: " << o.yaw << "}\n";
+    y << "events:\n";
+    for (const auto& e : events_) {
+      y << "  - {action: " << e.action << ", object: " << e.object;
+      if (!e.other.empty()) y << ", other: " << e.other;
+      if (e.to) y << ", to: [" << std::round(e.to->x() * 1000) / 1000 << ", " << std::round(e.to->y() * 1000) / 1000 << "]";
+      y << "}\n";
+    }
+    y << "queries:\n";
+    for (const auto& q : queries_)
+      y << "  - {id: " << q.id << ", instruction: \"" << q.instruction << "\", target: " << q.target
+        << ", expect: " << (q.visible ? "visible" : "hidden") << "}\n";
+    return y.str();
+  }
+
+  Rng r_;
+  SceneKind kind_;
+  std::uint64_t seed_;
+  std::vector<Obj> objs_;
+  std::vector<Occ> occs_;
+  std::vector<Ev> events_;
+  std::vector<Q> queries_;
+  std::vector<Eigen::Vector2d> taken_;
+};
+
+// Can some camera on a ring around the target see it? (So a search can succeed.)
+bool seen_from_some_view(World& w, const TargetTruth& t) {
+  RenderOptions o;
+  o.depth_noise = false;
+  for (double el : {15.0, 30.0, 50.0})
+    for (int a = 0; a < 12; ++a) {
+      const double az = 2 * M_PI * a / 12, e = el * M_PI / 180;
+      const Vec3 eye = t.box.center + 0.45 * Vec3(std::cos(e) * std::cos(az), std::cos(e) * std::sin(az), std::sin(e));
+      if (eye.x() < 0.05) continue;  // behind the robot base
+      const RenderResult r = w.render(look_at(eye, t.box.center), o);
+      const std::size_t px = t.part_id ? count_pixels(r.part, t.part_id) : count_pixels(r.instance, t.instance_id);
+      if (px >= 20) return true;
+    }
+  return false;
+}
+
+}  // namespace
+
+std::filesystem::path generate_scene(std::uint64_t seed, SceneKind kind, const std::filesystem::path& out_dir) {
+  std::filesystem::create_directories(out_dir / "meshes");
+  const std::filesystem::path mesh = out_dir / "meshes" / "pear.obj";
+  if (!std::filesystem::exists(mesh))
+    std::filesystem::copy_file(std::filesystem::path(BCSE_SCENES_DIR) / "meshes" / "pear.obj", mesh);
+  const std::filesystem::path path = out_dir / (std::string(to_string(kind)) + "_" + std::to_string(seed) + ".yaml");
+  std::string last_problem;
+  for (std::uint64_t attempt = 0; attempt < 40; ++attempt) {
+    Candidate c;
+    try {
+      c = Builder(seed, attempt, kind).build();
+    } catch (const std::runtime_error& e) {
+      last_problem = e.what();
+      continue;
+    }
+    if (std::getenv("BCSE_GENERATOR_DEBUG")) std::ofstream(out_dir / ("attempt_" + std::to_string(attempt) + ".yaml")) << c.yaml;
+    auto scene = std::make_shared<const Scene>(parse_scene(c.yaml, path.string(), out_dir));
+    World world(*scene);
+    HistoryOptions ho;
+    ho.render.seed = seed;
+    auto history = std::make_shared<const History>(world.play_history(ho));
+    GroundTruth gt(scene, history);
+    bool ok = true;
+    for (const auto& q : scene->queries) {
+      const std::size_t px = gt.target_pixels(q.id, gt.frame_count() - 1);
+      const bool want = q.expect_visible.value_or(true);
+      if (want ? px < 60 : px > 0) ok = false, last_problem = q.id + " has " + std::to_string(px) + " pixels";
+      if (!ok) break;
+      const TargetTruth t = gt.target(q.id);
+      if (!want && !seen_from_some_view(world, t)) ok = false, last_problem = q.id + " is seen from no view";
+      if (ok && kind == SceneKind::HeavyOcclusion) {
+        RenderOptions o;
+        const Vec3 c0 = t.box.center;
+        const RenderResult top = world.render(look_at(Vec3(c0.x(), c0.y(), 1.0), c0, Vec3::UnitX()), o);
+        if ((t.part_id ? count_pixels(top.part, t.part_id) : count_pixels(top.instance, t.instance_id)) > 0)
+          ok = false, last_problem = q.id + " is seen from above";
+      }
+      if (!ok) break;
+    }
+    if (!ok) continue;
+    std::ofstream out(path);
+    out << c.yaml;
+    if (!out) throw std::runtime_error("cannot write " + path.string());
+    return path;
+  }
+  throw std::runtime_error("generate_scene(" + std::to_string(seed) + ", " + to_string(kind) +
+                           "): no valid scene in 40 attempts (last: " + last_problem + ")");
+}
+
+}  // namespace bcse::world

@@ -1,0 +1,24 @@
+set(BCSE_WORLD_TEST_DEFS
+  BCSE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  BCSE_WORLD_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  BCSE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+
+add_executable(world_tests
+  test_scene_loader.cpp
+  test_render_analytic.cpp
+  test_depth_model.cpp
+  test_physics.cpp
+  test_history.cpp
+  test_shipped_scenes.cpp
+  test_replay.cpp
+  test_image_io.cpp
+  test_ground_truth.cpp)
+target_link_libraries(world_tests PRIVATE bcse_world GTest::gtest_main)
+target_compile_definitions(world_tests PRIVATE ${BCSE_WORLD_TEST_DEFS})
+gtest_discover_tests(world_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Generator runs play and render many candidate scenes: slow.
+add_executable(world_slow_tests test_generator.cpp)
+target_link_libraries(world_slow_tests PRIVATE bcse_world GTest::gtest_main)
+target_compile_definitions(world_slow_tests PRIVATE ${BCSE_WORLD_TEST_DEFS})
+gtest_discover_tests(world_slow_tests PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)

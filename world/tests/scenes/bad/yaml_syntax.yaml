@@ -1,0 +1,6 @@
+name: yaml_syntax
+objects:
+  - name: ball
+    type: sphere
+    radius: [0.03
+    position: [0.5, 0.0]

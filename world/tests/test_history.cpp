@@ -1,0 +1,118 @@
+// Event history of the built-in scene: frames, ground truth and the hand proxy agree.
+#include "outcomes.hpp"
+#include "test_util.hpp"
+
+#include <bcse/world/ground_truth.hpp>
+#include <bcse/world/world.hpp>
+
+#include <gtest/gtest.h>
+
+using namespace bcse::world;
+
+namespace {
+
+struct Played {
+  std::shared_ptr<const Scene> scene;
+  std::shared_ptr<World> world;
+  std::shared_ptr<const History> history;
+};
+
+const Played& default_played() {
+  static const Played p = [] {
+    Played x;
+    x.scene = std::make_shared<const Scene>(load_scene(BCSE_SCENES_DIR "/default.yaml"));
+    x.world = std::make_shared<World>(*x.scene);
+    HistoryOptions o;
+    o.render.seed = 5;
+    x.history = std::make_shared<const History>(x.world->play_history(o));
+    return x;
+  }();
+  return p;
+}
+
+}  // namespace
+
+TEST(History, FramesAtTheSceneRateWithGroundTruthBeside) {
+  const auto& p = default_played();
+  const History& h = *p.history;
+  ASSERT_GT(h.video.frames.size(), 60u);
+  EXPECT_EQ(h.video.frames.size(), h.truth.size());
+  EXPECT_DOUBLE_EQ(h.video.fps, 15.0);
+  for (std::size_t i = 0; i < h.video.frames.size(); ++i) {
+    ASSERT_NEAR(h.video.frames[i]->stamp, i / 15.0, 1e-9);
+    ASSERT_EQ(h.truth[i].poses.size(), p.scene->bodies.size());
+    ASSERT_EQ(h.video.frames[i]->color.width, 640);
+    ASSERT_FALSE(h.truth[i].instance.empty());
+  }
+  ASSERT_EQ(h.events.size(), 3u);
+  for (std::size_t e = 0; e < h.events.size(); ++e) {
+    EXPECT_EQ(h.events[e].action, p.scene->events[e].action);
+    EXPECT_LT(h.events[e].t_start, h.events[e].t_end);
+    if (e) {
+      EXPECT_GE(h.events[e].t_start, h.events[e - 1].t_end - 1e-9);
+    }
+  }
+  EXPECT_LE(h.events.back().t_end, h.video.frames.back()->stamp + 1e-9);
+}
+
+TEST(History, EventsTakeEffectAndTheWorldRests) {
+  const auto& p = default_played();
+  const auto problems = test::event_outcome_problems(*p.scene, *p.history);
+  for (const auto& m : problems) ADD_FAILURE() << m;
+  EXPECT_TRUE(p.world->physics().at_rest());
+  // The logged final state is the world's state.
+  const auto now = p.world->poses();
+  for (std::size_t i = 0; i < now.size(); ++i)
+    EXPECT_LT((now[i].matrix() - p.history->truth.back().poses[i].matrix()).norm(), 1e-9) << p.scene->bodies[i].name;
+}
+
+TEST(History, LastFrameIsTheInitialObservation) {
+  const auto& p = default_played();
+  RenderOptions o;
+  o.seed = 5;
+  o.frame_index = p.history->video.frames.size() - 1;
+  const RenderResult now = p.world->render(p.scene->T_base_camera, o);
+  const auto& last = *p.history->video.frames.back();
+  EXPECT_EQ(test::fnv(now.color.data), test::fnv(last.color.data));
+  EXPECT_EQ(test::fnv(now.depth.data), test::fnv(last.depth.data));
+  EXPECT_EQ(test::fnv(now.instance.data), test::fnv(p.history->truth.back().instance.data));
+}
+
+TEST(History, TheHandCarriesObjectsAndOccludes) {
+  const auto& p = default_played();
+  const auto hand = p.scene->hand_instance_id();
+  std::size_t frames_with_hand = 0;
+  for (const auto& t : p.history->truth) {
+    const std::size_t px = count_pixels(t.instance, hand);
+    if (px > 0) {
+      EXPECT_TRUE(t.hand_visible);
+    }
+    frames_with_hand += px > 0;
+  }
+  EXPECT_GT(frames_with_hand, 20u);
+  EXPECT_EQ(count_pixels(p.history->truth.back().instance, hand), 0u);
+  // While the mug is carried (first event, mid-way) it is above the table.
+  const int mug = p.scene->find("red_mug");
+  const auto& ev = p.history->events[0];
+  const std::size_t mid = static_cast<std::size_t>(0.5 * (ev.t_start + ev.t_end) * 15.0);
+  EXPECT_GT(p.history->truth[mid].poses[mug].translation().z(), p.history->truth[0].poses[mug].translation().z() + 0.03);
+}
+
+TEST(History, DeterministicFramesForTheSameSeed) {
+  const Scene s = load_scene(BCSE_SCENES_DIR "/default.yaml");
+  auto run = [&](std::uint64_t seed) {
+    World w(s);
+    HistoryOptions o;
+    o.speed = 3.0;  // fewer frames; the same code path
+    o.keep_masks = false;
+    o.render.seed = seed;
+    const History h = w.play_history(o);
+    std::uint64_t c = 0, d = 0;
+    for (const auto& f : h.video.frames) c = test::fnv(f->color.data, c ^ 1), d = test::fnv(f->depth.data, d ^ 1);
+    return std::pair(c, d);
+  };
+  const auto a = run(11), b = run(11), c = run(12);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a.first, c.first);    // colour does not depend on the noise seed
+  EXPECT_NE(a.second, c.second);  // depth noise does
+}

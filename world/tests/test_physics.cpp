@@ -1,0 +1,58 @@
+// Bullet world of a scene: things fall and rest where physics says.
+#include <bcse/world/physics.hpp>
+#include <bcse/world/world.hpp>
+
+#include <gtest/gtest.h>
+
+using namespace bcse::world;
+using bcse::Vec3;
+
+namespace {
+
+Scene scene_of(const std::string& objects, const std::string& occluders = "") {
+  return parse_scene((occluders.empty() ? "" : "occluders:\n" + occluders) + "objects:\n" + objects, "inline.yaml", ".");
+}
+
+}  // namespace
+
+TEST(Physics, DroppedBoxComesToRestOnTheTable) {
+  const Scene s = scene_of("  - {name: block, type: box, size: [0.05, 0.05, 0.05], position: [0.5, 0.0, 0.2]}\n");
+  PhysicsWorld w(s);
+  const int b = s.find("block");
+  w.step(0.1);
+  EXPECT_LT(w.pose(b).translation().z(), 0.2);  // it is falling
+  w.settle(3.0);
+  EXPECT_TRUE(w.at_rest());
+  EXPECT_NEAR(w.pose(b).translation().z(), 0.025, 0.003);
+  EXPECT_NEAR(w.pose(b).translation().x(), 0.5, 0.005);
+  EXPECT_GT(w.pose(b).linear()(2, 2), 0.999);
+}
+
+TEST(Physics, RestingPositionIsFoundWithoutZ) {
+  const Scene s = scene_of("  - {name: can, type: cylinder, radius: 0.03, height: 0.1, position: [0.5, 0.1]}\n");
+  World w(s);
+  EXPECT_NEAR(w.pose(s.find("can")).translation().z(), 0.05, 0.003);
+}
+
+TEST(Physics, BallInsideABasketStaysInside) {
+  const Scene s = scene_of("  - {name: ball, type: sphere, radius: 0.03, position: [0.6, 0.0, 0.15]}\n",
+                           "  - {name: basket, type: basket, size: [0.15, 0.15, 0.1], thickness: 0.008, position: [0.6, 0.0]}\n");
+  World w(s);
+  const Vec3 p = w.pose(s.find("ball")).translation();
+  EXPECT_NEAR(p.z(), 0.008 + 0.03, 0.004);  // on the basket floor
+  EXPECT_NEAR(p.x(), 0.6, 0.07);
+}
+
+TEST(Physics, RayTestsReportBodiesAndBothFaces) {
+  const Scene s = scene_of("  - {name: block, type: box, size: [0.05, 0.05, 0.05], position: [0.5, 0.0, 0.025]}\n");
+  PhysicsWorld w(s);
+  const auto hit = w.ray_test(Vec3(0.5, 0, 1), Vec3(0.5, 0, -1));
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->body, s.find("block"));
+  EXPECT_NEAR(hit->point.z(), 0.05, 2.5e-3);  // Bullet convex ray casts are accurate to about the margin
+  const auto all = w.ray_test_all(Vec3(0.5, 0, 1), Vec3(0.5, 0, -0.1));
+  ASSERT_GE(all.size(), 3u);  // block top, block bottom, table top
+  EXPECT_GT(all[0].normal.z(), 0.5);
+  w.hold(s.find("block"));
+  EXPECT_EQ(w.ray_test(Vec3(0.5, 0, 1), Vec3(0.5, 0, -1))->body, 0);  // held bodies are not in the world
+}

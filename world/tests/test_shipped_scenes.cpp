@@ -1,0 +1,104 @@
+// Every shipped scene plays to its logged final state, and its targets are visible or hidden in the
+// initial observation as its set says (checked with the instance and part masks).
+#include "outcomes.hpp"
+
+#include <bcse/world/ground_truth.hpp>
+#include <bcse/world/world.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+using namespace bcse::world;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> shipped_scenes() {
+  std::vector<std::string> out{"default.yaml"};
+  for (const char* set : {"visible", "occluded", "heavy_occlusion"})
+    for (const auto& e : fs::directory_iterator(fs::path(BCSE_SCENES_DIR) / set))
+      if (e.path().extension() == ".yaml") out.push_back(std::string(set) + "/" + e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::size_t pixels(const RenderResult& r, const TargetTruth& t) {
+  return t.part_id ? count_pixels(r.part, t.part_id) : count_pixels(r.instance, t.instance_id);
+}
+
+class ShippedScene : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+TEST(ShippedScenes, SetsHaveThePaperProtocolSizes) {
+  auto count = [](const char* set, std::size_t& scenes, std::size_t& queries) {
+    scenes = queries = 0;
+    for (const auto& e : fs::directory_iterator(fs::path(BCSE_SCENES_DIR) / set))
+      if (e.path().extension() == ".yaml") ++scenes, queries += load_scene(e.path()).queries.size();
+  };
+  std::size_t s = 0, q = 0;
+  count("visible", s, q);
+  EXPECT_EQ(s, 4u);
+  EXPECT_EQ(q, 10u);
+  count("occluded", s, q);
+  EXPECT_EQ(s, 10u);
+  EXPECT_EQ(q, 20u);
+  count("heavy_occlusion", s, q);
+  EXPECT_EQ(s, 4u);
+}
+
+TEST_P(ShippedScene, PlaysToItsFinalStateWithTargetsAsItsSetSays) {
+  const fs::path path = fs::path(BCSE_SCENES_DIR) / GetParam();
+  const std::string set = path.parent_path().filename().string();
+  auto scene = std::make_shared<const Scene>(load_scene(path));
+  World world(*scene);
+  auto history = std::make_shared<const History>(world.play_history());
+  for (const auto& m : test::event_outcome_problems(*scene, *history)) ADD_FAILURE() << m;
+  EXPECT_TRUE(world.physics().at_rest());
+  ASSERT_FALSE(scene->queries.empty());
+  GroundTruth gt(scene, history);
+  const std::size_t last = gt.frame_count() - 1;
+  for (const auto& q : scene->queries) {
+    SCOPED_TRACE(q.id + ": " + q.instruction);
+    const std::size_t px = gt.target_pixels(q.id, last);
+    const bool want_visible = q.expect_visible.value_or(true);
+    if (set == "visible") {
+      EXPECT_TRUE(want_visible);
+    }
+    if (set == "occluded" || set == "heavy_occlusion") {
+      EXPECT_FALSE(want_visible);
+    }
+    if (want_visible) EXPECT_GE(px, 60u);
+    else EXPECT_EQ(px, 0u);
+    const TargetTruth t = gt.target(q.id);
+    EXPECT_GT(t.box.extents.minCoeff(), 0.0);
+    if (set == "heavy_occlusion") {  // also hidden from a bird's-eye view
+      const auto c = t.box.center;
+      const auto top = world.render(look_at(bcse::Vec3(c.x(), c.y(), 1.0), c, bcse::Vec3::UnitX()));
+      EXPECT_EQ(pixels(top, t), 0u);
+    }
+    if (!want_visible && set != "scenes") {  // the default scene's hidden ball is covered: not findable
+      // Hidden targets must still be findable: some view around them sees them.
+      bool seen = false;
+      for (int el : {15, 30, 50})
+        for (int a = 0; a < 12 && !seen; ++a) {
+          const double az = 2 * M_PI * a / 12, e = el * M_PI / 180;
+          const bcse::Vec3 eye = t.box.center + 0.45 * bcse::Vec3(std::cos(e) * std::cos(az), std::cos(e) * std::sin(az), std::sin(e));
+          if (eye.x() < 0.05) continue;
+          seen = pixels(world.render(look_at(eye, t.box.center)), t) >= 20;
+        }
+      EXPECT_TRUE(seen) << "no view around the target sees it";
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, ShippedScene, ::testing::ValuesIn(shipped_scenes()),
+                         [](const ::testing::TestParamInfo<std::string>& i) {
+                           std::string n = i.param;
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
