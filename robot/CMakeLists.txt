@@ -13,6 +13,7 @@ add_library(bcse_robot SHARED
   src/inverse_kinematics.cpp
   src/bullet_shapes.cpp
   src/collision_checker.cpp
+  src/joint_planner.cpp
   src/safe_arm.cpp
   src/grasp_simulator.cpp)
 add_library(BeyondCSe::robot ALIAS bcse_robot)

@@ -234,8 +234,10 @@ void CollisionChecker::add_object(const CollisionObject& object) {
   s->object->setUserIndex(static_cast<int>(m.scene.size()));
   s->object->setUserIndex2(kSceneKind);
   m.rebuild_allowed(*s);
-  m.world.addCollisionObject(s->object.get(), kSceneGroup, kRobotGroup);
+  // In the list before Bullet sees it: adding runs the pair filter, which looks it up.
+  btCollisionObject* obj = s->object.get();
   m.scene.push_back(std::move(s));
+  m.world.addCollisionObject(obj, kSceneGroup, kRobotGroup);
 }
 
 void CollisionChecker::set_scene(const CollisionScene& scene) {

@@ -76,6 +76,7 @@ IkResult RobotModel::ik(const std::string& link, const Pose& T_base_link, const 
 
   KDL::JntArray q_init(static_cast<unsigned>(n)), q_out(static_cast<unsigned>(n));
   std::vector<JointVector> found;
+  int rejected = 0;
   double best_pos = std::numeric_limits<double>::infinity(), best_rot = best_pos;
   const int total = 1 + std::max(0, options.num_seeds);
   for (int s = 0; s < total; ++s) {
@@ -103,15 +104,20 @@ IkResult RobotModel::ik(const std::string& link, const Pose& T_base_link, const 
       best_rot = re;
     }
     if (pe > options.position_tolerance || re > options.orientation_tolerance) continue;
-    if (options.accept && !options.accept(q)) continue;
+    if (options.accept && !options.accept(q)) {
+      ++rejected;
+      continue;
+    }
     found.push_back(std::move(q));
     if (static_cast<int>(found.size()) >= std::max(1, options.solutions_to_compare)) break;
   }
   if (found.empty()) {
-    if (std::isfinite(best_pos)) {
+    if (rejected > 0) {
+      result.reason = std::to_string(rejected) + " of " + std::to_string(result.seeds_tried) +
+                      " seeds reached the pose within limits, every solution was rejected (collision or blocked path)";
+    } else if (std::isfinite(best_pos)) {
       result.reason = "no IK solution within tolerance and limits from " + std::to_string(result.seeds_tried) +
-                      " seeds (best error " + std::to_string(best_pos * 1000) + " mm, " + std::to_string(best_rot) +
-                      " rad" + (options.accept ? "; or every solution was rejected by the acceptance test)" : ")");
+                      " seeds (best error " + std::to_string(best_pos * 1000) + " mm, " + std::to_string(best_rot) + " rad)";
     } else {
       result.reason = "no IK solution within joint limits from " + std::to_string(result.seeds_tried) + " seeds";
     }

@@ -23,17 +23,25 @@ MotionResult SafeArm::refuse(std::string reason) {
   return r;
 }
 
-MotionResult SafeArm::execute(MotionResult planned) {
+MotionResult SafeArm::execute(const MotionResult& planned) {
   if (!planned.ok) return refuse(planned.reason);
   // A plan made from another start would jump: never execute it.
+  if (planned.waypoints.empty() || planned.waypoints.front().size() != q_.size()) {
+    return refuse("refused: the plan is empty");
+  }
   for (size_t i = 0; i < q_.size(); ++i) {
-    if (planned.path.empty() || std::abs(planned.path.front()[i] - q_[i]) > 1e-9) {
+    if (std::abs(planned.waypoints.front()[i] - q_[i]) > 1e-9) {
       return refuse("refused: the planned path does not start at the current configuration");
     }
   }
-  if (executor_) executor_(planned.path);
-  q_ = planned.path.back();
-  return planned;
+  // The scene may have changed since planning: check the whole path again.
+  const auto check = checker_->check_waypoints(planned.waypoints, options_.path_resolution);
+  if (!check.ok) return refuse("refused: " + check.reason);
+  MotionResult done = planned;
+  done.path = CollisionChecker::densify(planned.waypoints, options_.path_resolution);
+  if (executor_) executor_(done.path);
+  q_ = done.path.back();
+  return done;
 }
 
 MotionResult SafeArm::plan_along_from(const JointVector& from, const std::vector<JointVector>& waypoints) {
@@ -46,6 +54,7 @@ MotionResult SafeArm::plan_along_from(const JointVector& from, const std::vector
     return r;
   }
   r.ok = true;
+  r.waypoints = full;
   r.path = CollisionChecker::densify(full, options_.path_resolution);
   return r;
 }
@@ -58,19 +67,40 @@ MotionResult SafeArm::plan_link_from(const JointVector& from, const std::string&
   }
   IkOptions ik = options_.ik;
   std::string last_reason;
-  // A solution is only accepted when it and the whole path to it are free.
+  int planner_runs = 0;
+  std::vector<std::pair<JointVector, std::vector<JointVector>>> routes;
+  // A solution is only accepted with a free route to it: the straight joint
+  // path, else (a few times) one planned around the obstacles.
   ik.accept = [&](const JointVector& q) {
-    const auto c = checker_->check_path(from, q, options_.path_resolution);
-    if (!c.ok) last_reason = c.reason;
-    return c.ok;
+    if (const auto c = checker_->check_configuration(q); !c.ok) {
+      last_reason = c.reason;
+      return false;
+    }
+    const auto straight = checker_->check_path(from, q, options_.path_resolution);
+    if (straight.ok) {
+      routes.push_back({q, {from, q}});
+      return true;
+    }
+    last_reason = straight.reason;
+    if (planner_runs >= options_.planner_attempts) return false;
+    ++planner_runs;
+    PlannerOptions po = options_.planner;
+    po.resolution = options_.path_resolution;
+    const PlanResult plan = plan_joint_path(*checker_, from, q, po);
+    if (!plan.ok) return false;
+    routes.push_back({q, plan.waypoints});
+    return true;
   };
   const IkResult sol = model_->ik(link, T_base_link, from, ik);
   if (!sol.ok) {
-    r.reason = "refused: " + sol.reason + (last_reason.empty() ? "" : "; last rejected path: " + last_reason);
+    r.reason = "refused: " + sol.reason + (last_reason.empty() ? "" : "; last rejected: " + last_reason);
     return r;
   }
+  for (auto& [q, route] : routes) {
+    if (q == sol.q) r.waypoints = route;
+  }
   r.ok = true;
-  r.path = CollisionChecker::interpolate(from, sol.q, options_.path_resolution);
+  r.path = CollisionChecker::densify(r.waypoints, options_.path_resolution);
   return r;
 }
 

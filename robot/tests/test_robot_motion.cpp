@@ -69,3 +69,36 @@ TEST(RobotMotion, MovesTheCameraThroughCheckedIk) {
   EXPECT_FALSE(f.arm.move_camera_to(inside).ok);
   EXPECT_EQ(f.executed.size(), before);
 }
+
+TEST(RobotMotion, PlannerFindsAWayAroundABlockedStraightPath) {
+  Fixture f;
+  // The straight path sweeps the hand through the table (see the collision
+  // tests); RRT-Connect must route around it with every edge free.
+  const JointVector a{0.0, 0.8, 2.0, -1.5, 0.0, 0.0};
+  const JointVector b{0.0, 0.8, 2.0, 1.5, 0.0, 0.0};
+  ASSERT_FALSE(f.checker->check_path(a, b).ok);
+  const PlanResult p = plan_joint_path(*f.checker, a, b);
+  ASSERT_TRUE(p.ok) << p.reason;
+  EXPECT_EQ(p.waypoints.front(), a);
+  EXPECT_EQ(p.waypoints.back(), b);
+  EXPECT_TRUE(f.checker->check_waypoints(p.waypoints).ok);
+  // Deterministic for the same seed.
+  const PlanResult again = plan_joint_path(*f.checker, a, b);
+  EXPECT_EQ(again.waypoints, p.waypoints);
+  // Refusal of invalid ends.
+  EXPECT_FALSE(plan_joint_path(*f.checker, a, {0.0, 1.6, 0.6, 0.0, 0.0, 0.0}).ok);
+}
+
+TEST(RobotMotion, StalePlansAreCheckedAgainBeforeExecution) {
+  Fixture f;
+  const JointVector goal{0.4, -0.4, 1.2, -0.3, 1.5708, 0.2};
+  const MotionResult plan = f.arm.plan_along({goal});
+  ASSERT_TRUE(plan.ok);
+  // Something appears in the way after planning.
+  const Pose T = f.model->fk_grasp(CollisionChecker::interpolate(kObserve, goal, 0.02)[10]);
+  f.checker->add_object({"newcomer", T, CollisionShape::sphere(0.05)});
+  const MotionResult r = f.arm.execute(plan);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("newcomer"), std::string::npos) << r.reason;
+  EXPECT_TRUE(f.executed.empty());
+}

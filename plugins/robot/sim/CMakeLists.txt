@@ -9,4 +9,6 @@ bcse_add_plugin(bcse_robot_sim
 if(BCSE_BUILD_TESTS)
   bcse_add_plugin_test(robot_sim_driver_test PLUGIN bcse_robot_sim
     SOURCES sim_driver_test.cpp scene_conversion_test.cpp LABELS unit)
+  target_compile_definitions(robot_sim_driver_test PRIVATE
+    BCSE_ROBOT_SIM_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/test_scenes")
 endif()

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -166,10 +167,23 @@ JointVector SimRobotDriver::observation_configuration(Context& ctx, const std::s
   std::stable_sort(offsets.begin(), offsets.end(), [](const Vec3& a, const Vec3& b) { return a.norm() < b.norm(); });
   robot::IkOptions quick = ik;
   quick.num_seeds = 8;
+  robot::IkOptions near = quick;
+  near.num_seeds = 2;
+  // Not on the rim of the workspace: the views around it must stay reachable.
+  auto roomy = [&](const Pose& T, const JointVector& q) {
+    for (int axis = 0; axis < 3; ++axis) {
+      for (double sign : {-1.0, 1.0}) {
+        Pose moved = T;
+        moved.translation()[axis] += sign * 0.04;
+        if (!model_->ik_camera(moved, q, near).ok) return false;
+      }
+    }
+    return true;
+  };
   for (const Vec3& d : offsets) {
     const Pose T = world::look_at(eye + d, target);
     const robot::IkResult r = model_->ik_camera(T, home_, quick);
-    if (!r.ok) continue;
+    if (!r.ok || !roomy(T, r.q)) continue;
     ctx.log(LogLevel::Warn, "scene '" + file + "': observation pose not reachable by the arm (" + obs.reason +
                                 "); using the camera " + mm(d.norm()) + " mm away, looking at the same point");
     scene_->T_base_camera = T;
@@ -223,36 +237,68 @@ bcse::MotionResult SimRobotDriver::move_joints(const std::vector<JointVector>& p
 
 JointVector SimRobotDriver::joints(Context&) { return arm_->joints(); }
 
-GraspResult SimRobotDriver::grasp(const Grasp& g, Context& ctx) {
+std::optional<SimRobotDriver::GraspPlan> SimRobotDriver::plan_grasp(const Grasp& g, std::string& reason) {
   const std::string& link = model_->grasp_link();
-  if (!(g.width > 0) || g.width > gripper_.max_opening) {
-    return {false, false, "refused: opening " + mm(g.width) + " mm is outside (0, " + mm(gripper_.max_opening) + "] mm"};
-  }
-  // The whole grasp is planned before anything moves: pre-grasp, approach, lift.
   checker_->clear_allowed_contacts();
   checker_->set_gripper_value(model_->gripper_value_for_width(g.width));
   Pose T_pre = g.T_base_grasp;
   T_pre.translation() -= grasp_options_.approach_distance * g.T_base_grasp.linear().col(2);
-  const auto pre = arm_->plan_link_to(link, T_pre);
-  if (!pre.ok) return {false, false, "pre-grasp " + pre.reason};
-  const auto approach = arm_->plan_link_from(pre.path.back(), link, g.T_base_grasp);
-  if (!approach.ok) return {false, false, "approach " + approach.reason};
+  GraspPlan plan;
+  plan.pre = arm_->plan_link_to(link, T_pre);
+  if (!plan.pre.ok) {
+    reason = "pre-grasp " + plan.pre.reason;
+    return std::nullopt;
+  }
+  plan.approach = arm_->plan_link_from(plan.pre.path.back(), link, g.T_base_grasp);
+  if (!plan.approach.ok) {
+    reason = "approach " + plan.approach.reason;
+    return std::nullopt;
+  }
   Pose T_lift = g.T_base_grasp;
   T_lift.translation().z() += grasp_options_.lift_height;
-  auto allow_holding = [&] {
-    for (size_t i = 0; i < scene_->bodies.size(); ++i) {
-      if (scene_->bodies[i].kind != world::BodyKind::Object) continue;
-      for (const auto& l : kGripperLinks) checker_->allow_contact(l, scene_->bodies[i].name);
-    }
-  };
   allow_holding();  // while lifting, the gripper touches what it holds
-  const auto lift = arm_->plan_link_from(approach.path.back(), link, T_lift);
+  plan.lift = arm_->plan_link_from(plan.approach.path.back(), link, T_lift);
   checker_->clear_allowed_contacts();
-  if (!lift.ok) return {false, false, "lift " + lift.reason};
+  if (!plan.lift.ok) {
+    reason = "lift " + plan.lift.reason;
+    return std::nullopt;
+  }
+  return plan;
+}
+
+void SimRobotDriver::allow_holding() {
+  for (size_t i = 0; i < scene_->bodies.size(); ++i) {
+    if (scene_->bodies[i].kind != world::BodyKind::Object) continue;
+    for (const auto& l : kGripperLinks) checker_->allow_contact(l, scene_->bodies[i].name);
+  }
+}
+
+GraspResult SimRobotDriver::grasp(const Grasp& requested, Context& ctx) {
+  if (!(requested.width > 0) || requested.width > gripper_.max_opening) {
+    return {false, false,
+            "refused: opening " + mm(requested.width) + " mm is outside (0, " + mm(gripper_.max_opening) + "] mm"};
+  }
+  // The whole grasp is planned before anything moves: pre-grasp, approach, lift.
+  // A parallel-jaw grasp turned half a turn about its approach is the same grasp.
+  Grasp flipped = requested;
+  flipped.T_base_grasp.linear() = requested.T_base_grasp.linear() * Eigen::AngleAxisd(std::numbers::pi, Vec3::UnitZ()).toRotationMatrix();
+  std::string reason, first_reason;
+  std::optional<GraspPlan> plan;
+  Grasp g = requested;
+  for (const Grasp& candidate : {requested, flipped}) {
+    plan = plan_grasp(candidate, reason);
+    if (plan) {
+      g = candidate;
+      break;
+    }
+    if (first_reason.empty()) first_reason = reason;
+  }
+  if (!plan) return {false, false, first_reason};
+  checker_->set_gripper_value(model_->gripper_value_for_width(g.width));
 
   // Execute: every move is checked again by SafeArm.
-  if (const auto r = arm_->move_to_joints(pre.path.back()); !r.ok) return {false, false, "pre-grasp " + r.reason};
-  if (const auto r = arm_->move_to_joints(approach.path.back()); !r.ok) return {true, false, "approach " + r.reason};
+  if (const auto r = arm_->execute(plan->pre); !r.ok) return {false, false, "pre-grasp " + r.reason};
+  if (const auto r = arm_->execute(plan->approach); !r.ok) return {true, false, "approach " + r.reason};
 
   const std::vector<Pose> before = world_poses();
   Grasp at_arm = g;
@@ -262,7 +308,7 @@ GraspResult SimRobotDriver::grasp(const Grasp& g, Context& ctx) {
   const auto out = robot::simulate_grasp(physics_bodies(*scene_, before, held_), "", at_arm, gripper_, o);
 
   allow_holding();
-  const auto lifted_move = arm_->move_to_joints(lift.path.back());
+  const auto lifted_move = arm_->execute(plan->lift);
   checker_->clear_allowed_contacts();
 
   // The world takes the simulated outcome.

@@ -42,6 +42,11 @@ class SimRobotDriver final : public RobotDriver {
 
  private:
   JointVector observation_configuration(Context& ctx, const std::string& file);
+  struct GraspPlan {
+    robot::MotionResult pre, approach, lift;
+  };
+  std::optional<GraspPlan> plan_grasp(const Grasp& g, std::string& reason);
+  void allow_holding();
   void sync_checker_scene();
   std::vector<Pose> world_poses() const;
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 using namespace bcse;
@@ -12,17 +13,18 @@ using bcse::robot_sim::SimRobotDriver;
 
 namespace {
 
-bcse::testing::StageHarness make_driver() {
+const std::string kScene = std::string(BCSE_ROBOT_SIM_TEST_SCENES) + "/within_reach.yaml";
+
+bcse::testing::StageHarness make_driver(const std::string& scene = kScene) {
   // Fast settings: no depth noise, the person moves three times faster.
   return bcse::testing::StageHarness::of<SimRobotDriver>(
-      {{"render_noise", "false"}, {"history_speed", "3.0"}, {"scene_padding", "0.002"}});
+      {{"scene", scene}, {"render_noise", "false"}, {"history_speed", "3.0"}, {"scene_padding", "0.002"}});
 }
 
 SimRobotDriver& driver(bcse::testing::StageHarness& h) { return static_cast<SimRobotDriver&>(h.stage()); }
 
-/// A horizontal grasp on the outermost capsule of the mug's handle: closing
-/// across the handle (body x), approaching along body y from the robot's side,
-/// grasp x pointing up so that the wrist camera stays above the gripper.
+/// A top-down grasp on the outermost capsule of the mug's handle: the fingers
+/// straddle the handle (closing along the body y axis, across the loop's plane).
 Grasp handle_grasp(SimRobotDriver& d, const std::string& mug) {
   const auto& scene = d.world().scene();
   const int i = scene.find(mug);
@@ -39,15 +41,21 @@ Grasp handle_grasp(SimRobotDriver& d, const std::string& mug) {
       }
     }
   }
-  const Vec3 c = T * c_body;
-  Vec3 z = T.linear().col(1);
-  if (z.dot(Vec3(c.x(), c.y(), 0)) < 0) z = -z;
-  Vec3 y = T.linear().col(0);
-  if (y.cross(z).z() < 0) y = -y;
+  const Vec3 z(0, 0, -1);
+  const Vec3 y = T.linear().col(1);
   Grasp g;
   g.T_base_grasp.linear() << y.cross(z), y, z;
-  g.T_base_grasp.translation() = c;
-  g.width = 0.02;
+  g.T_base_grasp.translation() = T * c_body;
+  g.T_base_grasp.translation().z() = std::max(g.T_base_grasp.translation().z(), 0.04);  // fingertips clear the table
+  g.width = 0.04;
+  return g;
+}
+
+Grasp top_down(const Vec3& p, double width, double yaw = 0) {
+  Grasp g;
+  g.T_base_grasp.linear() = (Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * Eigen::AngleAxisd(std::numbers::pi, Vec3::UnitX())).toRotationMatrix();
+  g.T_base_grasp.translation() = p;
+  g.width = width;
   return g;
 }
 
@@ -56,8 +64,10 @@ Grasp handle_grasp(SimRobotDriver& d, const std::string& mug) {
 TEST(RobotSimDriver, EpisodesListTheScenesQueries) {
   auto h = make_driver();
   const auto eps = driver(h).episodes("", h.context());
-  ASSERT_GE(eps.size(), 2u);
+  ASSERT_EQ(eps.size(), 2u);
   EXPECT_EQ(eps[0].query, "q_handle");
+  EXPECT_EQ(eps[1].query, "q_block");
+  EXPECT_EQ(eps[0].scene, kScene);
   EXPECT_FALSE(eps[0].instruction.empty());
 }
 
@@ -73,7 +83,7 @@ TEST(RobotSimDriver, HistoryComesFromTheHeldObservationPose) {
   EXPECT_LT(robot::position_distance(T, d.world().scene().T_base_camera), 1e-4);
   for (const auto& f : v.frames) EXPECT_TRUE(f->T_base_camera.isApprox(T));
   ASSERT_NE(d.ground_truth(), nullptr);
-  EXPECT_EQ(d.ground_truth()->target(), "red_mug.handle");
+  EXPECT_EQ(d.ground_truth()->target(), "mug.handle");
   EXPECT_TRUE(d.ground_truth()->instance_mask(v.frames.back()->stamp));
 }
 
@@ -117,21 +127,20 @@ TEST(RobotSimDriver, ObservesFromTheArmAndMovesOnlyWhenSafe) {
 TEST(RobotSimDriver, GraspsTheMugByItsHandleAndRecordsThePart) {
   auto h = make_driver();
   auto& d = driver(h);
-  const Grasp g = handle_grasp(d, "red_mug");
+  const Grasp g = handle_grasp(d, "mug");
   const GraspResult r = d.grasp(g, h.context());
   ASSERT_TRUE(r.executed) << r.reason;
   EXPECT_TRUE(r.lifted) << r.reason;
-  EXPECT_EQ(d.ground_truth()->grasped(), "red_mug.handle");
-  EXPECT_EQ(r.reason.find("red_mug"), std::string::npos) << "the method must not learn names: " << r.reason;
+  EXPECT_EQ(d.ground_truth()->grasped(), "mug.handle");
+  EXPECT_EQ(r.reason.find("mug"), std::string::npos) << "the method must not learn names: " << r.reason;
+  // The mug is now in the gripper, above the table.
+  EXPECT_GT(d.world().pose(d.world().scene().find("mug")).translation().z(), 0.1);
 }
 
 TEST(RobotSimDriver, GraspOnAirIsExecutedButLiftsNothing) {
   auto h = make_driver();
   auto& d = driver(h);
-  Grasp g;
-  g.T_base_grasp.linear() = Eigen::AngleAxisd(std::numbers::pi, Vec3::UnitX()).toRotationMatrix();
-  g.T_base_grasp.translation() = Vec3(0.35, 0.35, 0.08);  // empty table corner
-  g.width = 0.06;
+  const Grasp g = top_down({0.3, 0.0, 0.08}, 0.06);  // empty table between the objects
   const GraspResult r = d.grasp(g, h.context());
   ASSERT_TRUE(r.executed) << r.reason;
   EXPECT_FALSE(r.lifted);
@@ -143,12 +152,34 @@ TEST(RobotSimDriver, GraspIntoTheTableIsRefusedBeforeMoving) {
   auto h = make_driver();
   auto& d = driver(h);
   const JointVector q0 = d.joints(h.context());
-  Grasp g;
-  g.T_base_grasp.linear() = Eigen::AngleAxisd(std::numbers::pi, Vec3::UnitX()).toRotationMatrix();
-  g.T_base_grasp.translation() = Vec3(0.35, 0.35, 0.0);  // fingertips 26 mm into the table
-  g.width = 0.06;
+  const Grasp g = top_down({0.3, 0.0, 0.0}, 0.06);  // fingertips 26 mm into the table
   const GraspResult r = d.grasp(g, h.context());
   EXPECT_FALSE(r.executed);
   EXPECT_NE(r.reason.find("table"), std::string::npos) << r.reason;
   EXPECT_EQ(d.joints(h.context()), q0);
+}
+
+TEST(RobotSimDriver, GraspsTheMovedBlockFromAbove) {
+  auto h = make_driver();
+  auto& d = driver(h);
+  const int i = d.world().scene().find("block");
+  const Pose T = d.world().pose(i);
+  EXPECT_NEAR(T.translation().x(), 0.34, 0.02);  // where the person put it
+  const double yaw = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
+  const GraspResult r = d.grasp(top_down({T.translation().x(), T.translation().y(), 0.04}, 0.08, yaw), h.context());
+  ASSERT_TRUE(r.executed) << r.reason;
+  EXPECT_TRUE(r.lifted) << r.reason;
+  EXPECT_EQ(d.ground_truth()->grasped(), "block");
+}
+
+TEST(RobotSimDriver, DefaultSceneLoadsWithAReachableObservationPose) {
+  auto h = make_driver("");
+  auto& d = driver(h);
+  const auto eps = d.episodes("", h.context());
+  ASSERT_GE(eps.size(), 2u);
+  EXPECT_EQ(eps[0].query, "q_handle");
+  const JointVector q = d.joints(h.context());
+  EXPECT_TRUE(d.arm().checker().check_configuration(q).ok);
+  EXPECT_LT(robot::position_distance(d.model().fk_camera(q), d.world().scene().T_base_camera), 1e-4);
+  EXPECT_FALSE(d.history(h.context()).frames.empty());
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <bcse/robot/collision_checker.hpp>
+#include <bcse/robot/joint_planner.hpp>
 #include <bcse/robot/robot_model.hpp>
 
 #include <functional>
@@ -16,12 +17,17 @@ namespace bcse::robot {
 struct MotionOptions {
   double path_resolution = 0.02;  ///< rad between checked samples
   IkOptions ik;                   ///< accept is set by SafeArm (collision + path check)
+  /// When the straight joint path to an IK solution is blocked, plan around
+  /// the obstacles (RRT-Connect) for at most this many solutions (0 = never).
+  int planner_attempts = 2;
+  PlannerOptions planner;
 };
 
 struct MotionResult {
   bool ok = false;
   std::string reason;               ///< why it was refused, empty on success
-  std::vector<JointVector> path;    ///< densified, checked path that was executed
+  std::vector<JointVector> waypoints;  ///< the checked polyline, from the start
+  std::vector<JointVector> path;       ///< densified waypoints (what the executor receives)
 };
 
 /// Sends a checked path to the hardware (or the simulation). It is only ever
@@ -52,12 +58,15 @@ class SafeArm {
   MotionResult plan_link_from(const JointVector& from, const std::string& link, const Pose& T_base_link);
   MotionResult plan_along_from(const JointVector& from, const std::vector<JointVector>& waypoints);
 
+  /// Executes a plan made by a plan_* call, after checking it once more
+  /// against the current scene; refused when it does not start here.
+  MotionResult execute(const MotionResult& plan);
+
   /// Commands this layer refused, newest last (for logs and tests).
   const std::vector<std::string>& refusals() const { return refusals_; }
 
  private:
   MotionResult refuse(std::string reason);
-  MotionResult execute(MotionResult planned);
 
   RobotModelPtr model_;
   std::shared_ptr<CollisionChecker> checker_;
