@@ -31,3 +31,15 @@ void Counter::run(std::string_view, Io& io, Context&) {
 }
 
 }  // namespace bcse::std_stages
+
+namespace bcse::std_stages {
+
+StageSpec Flag::spec() {
+  return {"std.flag", "generic", "a bool constant",
+          {param_bool("value", false, "the constant")},
+          {{"get", "the constant", {out_port("value", "bool", "the constant")}}}};
+}
+void Flag::configure(const Params& params, Context&) { value_ = params.get_bool("value"); }
+void Flag::run(std::string_view, Io& io, Context&) { io.out("value", value_); }
+
+}  // namespace bcse::std_stages

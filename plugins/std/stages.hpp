@@ -45,6 +45,17 @@ class Counter : public Stage {
   std::int64_t limit_ = 1, count_ = 0;
 };
 
+/// A bool constant, for the arm of a branch that has nothing to compute.
+class Flag : public Stage {
+ public:
+  static StageSpec spec();
+  void configure(const Params& params, Context& ctx) override;
+  void run(std::string_view op, Io& io, Context& ctx) override;
+
+ private:
+  bool value_ = false;
+};
+
 void register_stages(Registrar& r);
 
 }  // namespace bcse::std_stages

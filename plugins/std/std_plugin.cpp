@@ -6,6 +6,7 @@ void register_stages(Registrar& r) {
   r.add<Lift>(Lift::spec());
   r.add<Chance>(Chance::spec());
   r.add<Counter>(Counter::spec());
+  r.add<Flag>(Flag::spec());
 }
 
 }  // namespace bcse::std_stages

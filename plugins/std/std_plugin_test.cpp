@@ -72,3 +72,8 @@ TEST(StdCounter, DoneAtLimitAndResetsPerEpisode) {
   h.reset();
   EXPECT_EQ(h.run("next").at("count").as<std::int64_t>(), 1);
 }
+
+TEST(StdFlag, GivesItsConstant) {
+  EXPECT_TRUE(StageHarness::of<std_stages::Flag>({{"value", "true"}}).run("get").at("value").as<bool>());
+  EXPECT_FALSE(StageHarness::of<std_stages::Flag>().run("get").at("value").as<bool>());
+}
