@@ -70,6 +70,12 @@ class Judge : public Stage {
   bool peek_ = false;
 };
 
+// Declares a double output but writes an int: a plugin bug the scheduler must pin on it.
+class Liar : public Stage {
+ public:
+  void run(std::string_view, Io& io, Context&) override { io.out("y", std::int64_t{1}); }
+};
+
 Registry& registry() {
   static Registry reg = [] {
     Registry r;
@@ -80,6 +86,8 @@ Registry& registry() {
                   .params = {param_bool("peek", false, "read ground truth")},
                   .ops = {{"judge", "", {in_port("instruction", "string", ""), out_port("ok", "bool", ""),
                                          out_port("seed", "int", "")}}}});
+    r.add<Liar>({.type = "test.liar", .description = "writes the wrong type", .params = {},
+                 .ops = {{"go", "", {out_port("y", "double", ""), out_port("ok", "bool", "")}}}});
     return r;
   }();
   return reg;
@@ -214,4 +222,18 @@ TEST(Scheduler, RunRecordHasPipelinePluginsStepsAndTimings) {
   std::string text((std::istreambuf_iterator<char>(res)), {});
   EXPECT_EQ(text, s.results_json);
   EXPECT_EQ(text.find("\"ms\""), std::string::npos);  // the deterministic file has no timings
+}
+
+TEST(Scheduler, OutputOfTheWrongTypeFailsTheStepThatWroteIt) {
+  fs::path f = write_temp("liar.yaml", R"(bcse: 1
+stages:
+  liar: {plugin: test.liar}
+program:
+  - call: liar.go
+result: {success: ok}
+)");
+  Pipeline p = load_pipeline(f, registry());
+  RunSummary s = run_pipeline(p, registry(), {});
+  EXPECT_EQ(s.episodes[0].status, EpisodeResult::Status::Error);
+  EXPECT_EQ(s.episodes[0].cause, "program[0] (liar.go): stage wrote output 'y' as int, but declares it double");
 }

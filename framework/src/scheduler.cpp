@@ -7,6 +7,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <set>
 
@@ -73,7 +74,7 @@ struct Instance {
 
 class StepIo : public Io {
  public:
-  StepIo(const Step& s, std::map<std::string, Value>& values) : step_(s), values_(values) {}
+  StepIo(const Step& s, const OpSpec& op, std::map<std::string, Value>& values) : step_(s), op_(op), values_(values) {}
   const Value* input(std::string_view port) const override {
     for (const auto& b : step_.in)
       if (b.port == port) {
@@ -83,6 +84,9 @@ class StepIo : public Io {
     return nullptr;
   }
   void output(std::string_view port, Value v) override {
+    for (const auto& p : op_.ports)
+      if (p.dir == PortDir::Out && p.name == port && p.type != v.type())
+        throw std::logic_error("stage wrote output '" + p.name + "' as " + v.type() + ", but declares it " + p.type);
     for (const auto& b : step_.out)
       if (b.port == port) {
         written_.insert(std::string(port));
@@ -100,6 +104,7 @@ class StepIo : public Io {
 
  private:
   const Step& step_;
+  const OpSpec& op_;
   std::map<std::string, Value>& values_;
   std::map<std::string, Value> pending_;
   std::set<std::string> written_;
@@ -139,7 +144,9 @@ class Interpreter {
   void call(const Step& s, int iteration) {
     Instance& in = inst_.at(s.stage);
     StepRecord rec{s.path, s.stage, s.op, iteration, 0, true, ""};
-    StepIo io(s, values);
+    const auto& ops = in.decl->type->spec.ops;
+    const auto op = std::find_if(ops.begin(), ops.end(), [&](const OpSpec& o) { return o.name == s.op; });
+    StepIo io(s, *op, values);
     auto start = Clock::now();
     try {
       in.stage->run(s.op, io, *in.ctx);
