@@ -155,7 +155,7 @@ CollisionChecker::CollisionChecker(RobotModelPtr model, CollisionCheckerOptions 
   m.options = options;
   m.world.setForceUpdateAllAabbs(false);  // static scene objects keep their AABBs
   m.world.getPairCache()->setOverlapFilterCallback(&m);
-  if (const auto g = m.model->gripper_limits()) m.gripper = g->upper;
+  m.gripper = m.model->gripper_open_value();
 
   const auto names = m.model->link_names();
   const auto statics = m.model->static_links();

@@ -289,8 +289,13 @@ double RobotModel::gripper_value_for_width(double width) const {
   // Prismatic jaws open symmetrically; revolute jaws have no linear mapping, so
   // the width is only mapped onto the joint range.
   const JointLimits& g = *impl_->gripper;
-  const double v = impl_->gripper_prismatic ? 0.5 * width : g.lower + (g.upper - g.lower) * std::clamp(width / 0.1, 0.0, 1.0);
+  const double v = impl_->gripper_prismatic ? 0.5 * width : g.upper - (g.upper - g.lower) * std::clamp(width / 0.106, 0.0, 1.0);
   return std::clamp(v, g.lower, g.upper);
+}
+
+double RobotModel::gripper_open_value() const {
+  if (!impl_->gripper) return 0;
+  return impl_->gripper_prismatic ? impl_->gripper->upper : impl_->gripper->lower;
 }
 
 std::optional<std::string> RobotModel::limit_violation(const JointVector& q) const {

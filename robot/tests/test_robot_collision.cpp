@@ -151,6 +151,12 @@ TEST(RobotCollision, VoxelAndMeshObstacles) {
 TEST(RobotCollision, SharedRealUrdfChecks) {
   auto real = RobotModel::load(std::string(BCSE_SHARED_DIR) + "/robots/omy_f3m/omy_f3m.urdf");
   CollisionChecker c(real);
+  // Open gripper (RH-P12-RN: joint 0): nothing collides at the zero pose; the
+  // big link6 cylinder around the gripper is found always colliding and disabled.
+  EXPECT_TRUE(c.zero_pose_self_collisions().empty());
+  EXPECT_TRUE(c.check_configuration(JointVector(6, 0.0)).ok) << c.check_configuration(JointVector(6, 0.0)).reason;
+  const auto d = c.disabled_self_pairs();
+  EXPECT_NE(std::find(d.begin(), d.end(), std::make_pair(std::string("link6"), std::string("rh_p12_rn_l1"))), d.end());
   c.set_scene(fixtures::table_scene());
   const auto r = c.check_configuration({0.0, 1.6, 0.6, 0.0, 0.0, 0.0});
   EXPECT_FALSE(r.ok);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 using namespace bcse;
 using namespace bcse::robot;
 
@@ -25,6 +27,7 @@ TEST(RobotIk, CameraPosesAroundTheTable) {
     EXPECT_LT(rotation_distance(T, v.T_base_camera), 1e-3);
   }
   EXPECT_GE(ok, 190) << ok << " of 200 solved";
+  std::cout << "camera IK: " << ok << " of 200 reachable table views solved\n";
   RecordProperty("camera_ik_success", ok);
 }
 

@@ -115,7 +115,7 @@ void SimRobotDriver::reset(const EpisodeSpec& episode, Context& ctx) {
   clock_ = 0;
   frames_rendered_ = 0;
   checker_->clear_allowed_contacts();
-  checker_->set_gripper_value(model_->gripper_limits() ? model_->gripper_limits()->upper : 0.0);
+  checker_->set_gripper_value(model_->gripper_open_value());
   sync_checker_scene();
   arm_ = std::make_unique<robot::SafeArm>(model_, checker_, q_obs, nullptr, motion_);
 

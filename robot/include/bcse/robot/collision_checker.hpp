@@ -83,7 +83,9 @@ class CollisionChecker {
   /// Every colliding pair at q (no limit check), deepest first.
   std::vector<Contact> contacts(const JointVector& q);
 
-  /// Self pairs never checked: joined by a joint, rigidly attached, or always colliding.
+  /// Self pairs never checked: joined by a joint, rigidly attached, or always
+  /// colliding (over a deterministic sample of configurations; the sample uses
+  /// the gripper value at construction).
   std::vector<std::pair<std::string, std::string>> disabled_self_pairs() const;
   /// Enabled self pairs that collide at q = 0: a warning about the model's
   /// geometry (kept enabled, because the pair can collide elsewhere too).

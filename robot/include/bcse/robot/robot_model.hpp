@@ -72,8 +72,12 @@ class RobotModel {
   const std::vector<JointLimits>& limits() const;
   /// Actuated gripper joint limits (lower = closed); nullopt without a gripper.
   std::optional<JointLimits> gripper_limits() const;
-  /// Gripper joint value for a jaw opening (metres); prismatic jaws: width / 2 per finger.
+  /// Gripper joint value for a jaw opening (metres); prismatic jaws: width / 2
+  /// per finger. Revolute jaws (RH-P12-RN: 0 open, upper closed) are mapped
+  /// linearly over a 0.106 m stroke, which is only approximate.
   double gripper_value_for_width(double width) const;
+  /// Joint value of the fully open gripper (0 without a gripper).
+  double gripper_open_value() const;
 
   /// Human-readable reason when q has the wrong size, is not finite or leaves
   /// a joint's limits; nullopt when q is valid.
