@@ -361,6 +361,7 @@ class Builder {
 bool seen_from_some_view(World& w, const TargetTruth& t) {
   RenderOptions o;
   o.depth_noise = false;
+  o.color = false;
   for (double el : {15.0, 30.0, 50.0})
     for (int a = 0; a < 12; ++a) {
       const double az = 2 * M_PI * a / 12, e = el * M_PI / 180;
@@ -395,6 +396,7 @@ std::filesystem::path generate_scene(std::uint64_t seed, SceneKind kind, const s
     World world(*scene);
     HistoryOptions ho;
     ho.render.seed = seed;
+    ho.render_video = false;  // only the last frame decides
     auto history = std::make_shared<const History>(world.play_history(ho));
     GroundTruth gt(scene, history);
     bool ok = true;
@@ -407,6 +409,7 @@ std::filesystem::path generate_scene(std::uint64_t seed, SceneKind kind, const s
       if (!want && !seen_from_some_view(world, t)) ok = false, last_problem = q.id + " is seen from no view";
       if (ok && kind == SceneKind::HeavyOcclusion) {
         RenderOptions o;
+        o.color = false;
         const Vec3 c0 = t.box.center;
         const RenderResult top = world.render(look_at(Vec3(c0.x(), c0.y(), 1.0), c0, Vec3::UnitX()), o);
         if ((t.part_id ? count_pixels(top.part, t.part_id) : count_pixels(top.instance, t.instance_id)) > 0)

@@ -1,6 +1,7 @@
 // Tessellation of primitives. Round shapes are lathed from a (radius, z) profile.
 #include <bcse/world/geometry.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -78,7 +79,13 @@ Profile arc(double r, double zc, double a0, double a1, int n) {  // from angle a
 
 TriangleMesh tessellate(const Primitive& p, int segments) {
   TriangleMesh local;
-  const int n = std::max(segments, 6);
+  int n = segments;
+  if (n <= 0) {
+    const double r = std::max(p.radius, 1e-4), tol = 1.5e-4;
+    n = tol >= r ? 8 : static_cast<int>(std::ceil(std::numbers::pi / std::acos(1.0 - tol / r)));
+    n = std::clamp(n + (n & 1), 8, 64);
+  }
+  n = std::max(n, 6);
   switch (p.kind) {
     case PrimitiveKind::Box:
       local = box_mesh(p.extents);

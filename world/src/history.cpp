@@ -43,13 +43,14 @@ History World::play_history(const HistoryOptions& opt) {
   Vec3 shoulder = Vec3::Zero();
   int current_event = -1;
 
-  auto emit = [&]() {
+  auto emit = [&](bool last = false) {
+    const bool render = opt.render_video || last;
     sync_renderer();
     if (hand_visible) renderer_->set_hand(hand, shoulder);
     else renderer_->show_hand(false);
     RenderOptions ro = opt.render;
     ro.frame_index = h.video.frames.size();
-    RenderResult r = renderer_->render(scene_.T_base_camera, scene_.intrinsics, ro);
+    RenderResult r = render ? renderer_->render(scene_.T_base_camera, scene_.intrinsics, ro) : RenderResult{};
     auto f = std::make_shared<RgbdFrame>();
     f->stamp = static_cast<double>(h.video.frames.size()) * dt;
     f->color = std::move(r.color);
@@ -189,7 +190,7 @@ History World::play_history(const HistoryOptions& opt) {
     h.events.push_back(logged);
     current_event = -1;
   }
-  for (int i = 0, n = frames_for(opt.still_after * speed); i < n; ++i) emit();
+  for (int i = 0, n = frames_for(opt.still_after * speed); i < n; ++i) emit(i + 1 == n);
   return h;
 }
 

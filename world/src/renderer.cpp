@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -45,6 +46,28 @@ double uniform(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
   z *= 0x94D049BB133111EBull;
   z ^= z >> 31;
   return (static_cast<double>(z >> 11) + 0.5) / 9007199254740992.0;
+}
+
+// Standard normal samples, drawn once (Box-Muller over the hash): a table lookup per pixel
+// instead of log/cos keeps the noise cheap and identical on every run.
+const std::array<float, 65536>& gaussian_table() {
+  static const std::array<float, 65536> t = [] {
+    std::array<float, 65536> g{};
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      const double u1 = uniform(0x5eed, 0, 2 * i), u2 = uniform(0x5eed, 0, 2 * i + 1);
+      g[i] = static_cast<float>(std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2));
+    }
+    return g;
+  }();
+  return t;
+}
+
+std::uint64_t mix(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
+  std::uint64_t z = a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull ^ c * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  z *= 0xBF58476D1CE4E5B9ull;
+  z ^= z >> 29;
+  return z;
 }
 
 }  // namespace
@@ -148,7 +171,7 @@ Renderer::Renderer(const Scene& scene) : impl_(std::make_unique<Impl>()) {
     const Body& b = scene.bodies[i];
     std::vector<std::uint16_t> ids;
     for (std::size_t p = 0; p < b.parts.size(); ++p) ids.push_back(scene.part_id(static_cast<int>(i), static_cast<int>(p)));
-    impl_->add(b.parts, Scene::instance_id(static_cast<int>(i)), ids, 32);
+    impl_->add(b.parts, Scene::instance_id(static_cast<int>(i)), ids, 0);
     impl_->set_transform(i, Eigen::Affine3d(b.pose.matrix()));
   }
   // Hand-and-arm proxy: skin-coloured palm with two fingers, and two unit-length limb cylinders
@@ -186,7 +209,7 @@ std::size_t Renderer::triangle_count() const { return impl_->triangles; }
 
 std::size_t Renderer::add_body(const std::vector<Part>& parts, std::uint16_t instance_id, std::uint16_t part_id,
                                const Pose& T) {
-  const std::size_t i = impl_->add(parts, instance_id, std::vector<std::uint16_t>(parts.size(), part_id), 32);
+  const std::size_t i = impl_->add(parts, instance_id, std::vector<std::uint16_t>(parts.size(), part_id), 0);
   set_pose(i, T);
   return i;
 }
@@ -236,6 +259,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
       break;
     }
   RTCScene top = im.top;
+  const auto& gauss = gaussian_table();
 
   tbb::parallel_for(tbb::blocked_range<int>(0, (H + 3) / 4), [&](const tbb::blocked_range<int>& rows) {
     for (int ty = rows.begin(); ty != rows.end(); ++ty) {
@@ -251,9 +275,12 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
           rh.ray.org_x[k] = org.x();
           rh.ray.org_y[k] = org.y();
           rh.ray.org_z[k] = org.z();
-          rh.ray.dir_x[k] = d.x();
-          rh.ray.dir_y[k] = d.y();
-          rh.ray.dir_z[k] = d.z();
+          // Exact zero components make Embree's coherent packet traversal leak through
+          // axis-aligned faces (measured); a 1e-7 nudge moves a hit by well under a micrometre.
+          auto nz = [](float c) { return std::abs(c) < 1e-7f ? (c < 0 ? -1e-7f : 1e-7f) : c; };
+          rh.ray.dir_x[k] = nz(d.x());
+          rh.ray.dir_y[k] = nz(d.y());
+          rh.ray.dir_z[k] = nz(d.z());
           rh.ray.tnear[k] = 0.f;
           rh.ray.tfar[k] = 100.f;
           rh.ray.time[k] = 0.f;
@@ -265,7 +292,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
         }
         RTCIntersectContext ctx;
         rtcInitIntersectContext(&ctx);
-        ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+        ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
         rtcIntersect16(valid, top, &ctx, &rh);
 
         // Shadow rays towards the main light from every hit.
@@ -282,7 +309,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
           const Eigen::Vector3f d(rh.ray.dir_x[k], rh.ray.dir_y[k], rh.ray.dir_z[k]);
           if (n.dot(d) > 0) n = -n;  // two-sided: face the camera
           nrm[k] = n;
-          if (o.shadows && sun && n.dot(-sun->direction.cast<float>()) > 0) {
+          if (o.color && o.shadows && sun && n.dot(-sun->direction.cast<float>()) > 0) {
             const Eigen::Vector3f p = org + rh.ray.tfar[k] * d + 1e-4f * n;
             sh.org_x[k] = p.x();
             sh.org_y[k] = p.y();
@@ -311,6 +338,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
           const int x = tx * 4 + (k & 3), y = ty * 4 + (k >> 2);
           std::uint8_t* px = &out.color.at(x, y, 0);
           if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
+            if (!o.color) continue;
             const float s = static_cast<float>(y) / H;  // dim backdrop, darker towards the floor
             px[0] = static_cast<std::uint8_t>(70 - 30 * s);
             px[1] = static_cast<std::uint8_t>(75 - 30 * s);
@@ -326,6 +354,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
           const Eigen::Vector3f pw = org + rh.ray.tfar[k] * d;
           const Eigen::Vector3f& n = nrm[k];
           float light = 0;
+          if (o.color)
           for (const auto& l : im.lights) {
             if (l.type == Light::Type::Ambient) {
               light += static_cast<float>(l.intensity);
@@ -339,9 +368,10 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
               light += static_cast<float>(l.intensity) * std::max(0.f, n.dot(to / dist)) / std::max(0.25f, dist * dist);
             }
           }
-          const Eigen::Vector3f a = detail::albedo(g.material, pl);
-          for (int c = 0; c < 3; ++c)
-            px[c] = static_cast<std::uint8_t>(std::clamp(255.f * a[c] * light, 0.f, 255.f));
+          if (o.color) {
+            const Eigen::Vector3f a = detail::albedo(g.material, pl);
+            for (int c = 0; c < 3; ++c) px[c] = static_cast<std::uint8_t>(std::clamp(255.f * a[c] * light, 0.f, 255.f));
+          }
           out.instance.at(x, y) = b.instance_id;
           out.part.at(x, y) = g.part_id;
 
@@ -351,9 +381,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
           if (ok && o.depth_holes && cosv < o.grazing_cos) ok = false;
           if (ok && o.depth_noise) {
             const std::uint64_t pix = static_cast<std::uint64_t>(y) * W + x;
-            const double u1 = uniform(o.seed, o.frame_index, 2 * pix), u2 = uniform(o.seed, o.frame_index, 2 * pix + 1);
-            const double gauss = std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2);
-            z += gauss * o.noise_k * z * z;
+            z += gauss[mix(o.seed, o.frame_index, pix) >> 48] * o.noise_k * z * z;
           }
           if (ok && o.depth_step > 0) z = std::round(z / o.depth_step) * o.depth_step;
           out.depth.at(x, y) = ok ? static_cast<float>(z) : 0.f;

@@ -29,6 +29,12 @@ std::size_t pixels(const RenderResult& r, const TargetTruth& t) {
   return t.part_id ? count_pixels(r.part, t.part_id) : count_pixels(r.instance, t.instance_id);
 }
 
+RenderOptions masks_only() {
+  RenderOptions o;
+  o.color = false;
+  return o;
+}
+
 class ShippedScene : public ::testing::TestWithParam<std::string> {};
 
 }  // namespace
@@ -55,7 +61,9 @@ TEST_P(ShippedScene, PlaysToItsFinalStateWithTargetsAsItsSetSays) {
   const std::string set = path.parent_path().filename().string();
   auto scene = std::make_shared<const Scene>(load_scene(path));
   World world(*scene);
-  auto history = std::make_shared<const History>(world.play_history());
+  HistoryOptions ho;
+  ho.render_video = false;  // the outcome and the initial view are what is checked here
+  auto history = std::make_shared<const History>(world.play_history(ho));
   for (const auto& m : test::event_outcome_problems(*scene, *history)) ADD_FAILURE() << m;
   EXPECT_TRUE(world.physics().at_rest());
   ASSERT_FALSE(scene->queries.empty());
@@ -77,7 +85,7 @@ TEST_P(ShippedScene, PlaysToItsFinalStateWithTargetsAsItsSetSays) {
     EXPECT_GT(t.box.extents.minCoeff(), 0.0);
     if (set == "heavy_occlusion") {  // also hidden from a bird's-eye view
       const auto c = t.box.center;
-      const auto top = world.render(look_at(bcse::Vec3(c.x(), c.y(), 1.0), c, bcse::Vec3::UnitX()));
+      const auto top = world.render(look_at(bcse::Vec3(c.x(), c.y(), 1.0), c, bcse::Vec3::UnitX()), masks_only());
       EXPECT_EQ(pixels(top, t), 0u);
     }
     if (!want_visible && set != "scenes") {  // the default scene's hidden ball is covered: not findable
@@ -88,7 +96,7 @@ TEST_P(ShippedScene, PlaysToItsFinalStateWithTargetsAsItsSetSays) {
           const double az = 2 * M_PI * a / 12, e = el * M_PI / 180;
           const bcse::Vec3 eye = t.box.center + 0.45 * bcse::Vec3(std::cos(e) * std::cos(az), std::cos(e) * std::sin(az), std::sin(e));
           if (eye.x() < 0.05) continue;
-          seen = pixels(world.render(look_at(eye, t.box.center)), t) >= 20;
+          seen = pixels(world.render(look_at(eye, t.box.center), masks_only()), t) >= 20;
         }
       EXPECT_TRUE(seen) << "no view around the target sees it";
     }

@@ -35,8 +35,9 @@ struct Primitive {
   Pose local = Pose::Identity();             ///< primitive frame in the body frame
 };
 
-/// Triangles of a primitive, in the body frame. `segments` sets the tessellation of round shapes.
-TriangleMesh tessellate(const Primitive& p, int segments = 32);
+/// Triangles of a primitive, in the body frame. `segments` sets the tessellation of round shapes;
+/// 0 picks it from the radius so the surface stays within 0.15 mm of the true shape.
+TriangleMesh tessellate(const Primitive& p, int segments = 0);
 
 /// Axis-aligned bounds of a primitive's corners in the body frame (exact for meshes).
 Eigen::AlignedBox3d bounds(const Primitive& p);

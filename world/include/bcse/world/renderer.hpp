@@ -12,6 +12,7 @@ namespace bcse::world {
 
 /// Depth sensor effects and what to render. Noise and holes can each be switched off.
 struct RenderOptions {
+  bool color = true;  ///< false: leave the colour image black (masks and depth only, faster)
   bool shadows = true;
   bool depth_noise = true;
   bool depth_holes = true;

@@ -69,7 +69,7 @@ struct Body {
   /// Bounds of all primitives in the body frame.
   Eigen::AlignedBox3d local_bounds() const;
   /// The body's render triangles in its own frame.
-  TriangleMesh mesh(int segments = 32) const;
+  TriangleMesh mesh(int segments = 0) const;
 };
 
 struct Light {

@@ -17,6 +17,9 @@ struct HistoryOptions {
   double still_before = 0.3;  ///< seconds of still frames before the first event
   double still_after = 0.4;   ///< seconds after the last event (the last frame is the initial observation)
   bool keep_masks = true;   ///< store per-frame masks in the ground truth
+  /// false: only the last frame is rendered (every frame still has its poses, and an empty image);
+  /// for checks of the outcome that do not need the video.
+  bool render_video = true;
   RenderOptions render;     ///< seed and frame index are set per frame from `render.seed`
 };
 
