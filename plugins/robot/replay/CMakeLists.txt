@@ -1,0 +1,10 @@
+# robot_driver.replay: recorded RGB-D frames (7-Scenes / tsdf-fusion folder layout) served as a driver.
+if(NOT TARGET bcse_world)
+  message(STATUS "plugins/robot/replay: skipped (needs the world component)")
+  return()
+endif()
+bcse_add_plugin(bcse_robot_replay SOURCES replay_plugin.cpp replay_driver.cpp LIBRARIES bcse_world)
+if(BCSE_BUILD_TESTS)
+  bcse_add_plugin_test(robot_replay_driver_test PLUGIN bcse_robot_replay SOURCES replay_driver_test.cpp LABELS unit)
+  target_compile_definitions(robot_replay_driver_test PRIVATE BCSE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+endif()
