@@ -48,6 +48,9 @@ StageSpec SimRobotDriver::spec() {
           param_list("home", {0.0, -0.6, 1.6, -1.0, 1.5708, 0.0}, "IK seed for the scene's observation pose"),
           param_double("path_resolution", 0.02, 0.001, 0.2, "rad between checked samples of a joint path"),
           param_double("scene_padding", 0.005, 0.0, 0.05, "safety distance to the scene (m)"),
+          param_int("planner_attempts", 1, 0, 10,
+                    "IK solutions per command for which a blocked straight path is planned around (RRT-Connect)"),
+          param_int("planner_iterations", 800, 10, 100000, "RRT-Connect iteration budget per attempt"),
           param_double("approach_distance", 0.08, 0.0, 0.3, "pre-grasp offset back along the approach (m)"),
           param_double("lift_height", 0.15, 0.10, 0.4, "lift after closing (m)"),
           param_double("finger_force", 20.0, 1.0, 50.0, "closing force per finger (N)"),
@@ -70,6 +73,8 @@ void SimRobotDriver::configure(const Params& p, Context& ctx) {
   if (home_.size() != model_->dof()) throw std::runtime_error("param home needs " + std::to_string(model_->dof()) + " values");
   motion_.path_resolution = p.get_double("path_resolution");
   motion_.ik.solutions_to_compare = 3;  // prefer short joint motions
+  motion_.planner_attempts = static_cast<int>(p.get_int("planner_attempts"));
+  motion_.planner.max_iterations = static_cast<int>(p.get_int("planner_iterations"));
   checker_options_.padding = p.get_double("scene_padding");
   grasp_options_.approach_distance = p.get_double("approach_distance");
   grasp_options_.lift_height = p.get_double("lift_height");
