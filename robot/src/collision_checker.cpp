@@ -151,6 +151,9 @@ static std::string describe(const Contact& c) {
 CollisionChecker::CollisionChecker(RobotModelPtr model, CollisionCheckerOptions options)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
+  if (options.padding < 0 || options.padding > 0.02 || options.self_padding < 0 || options.self_padding > 0.02) {
+    throw std::invalid_argument("collision padding must be within [0, 0.02] m");
+  }
   m.model = std::move(model);
   m.options = options;
   m.world.setForceUpdateAllAabbs(false);  // static scene objects keep their AABBs

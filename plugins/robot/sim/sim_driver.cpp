@@ -47,7 +47,7 @@ StageSpec SimRobotDriver::spec() {
           param_path("urdf", "", "robot URDF; empty: the project's arm (robot/models/bcse_arm.urdf)"),
           param_list("home", {0.0, -0.6, 1.6, -1.0, 1.5708, 0.0}, "IK seed for the scene's observation pose"),
           param_double("path_resolution", 0.02, 0.001, 0.2, "rad between checked samples of a joint path"),
-          param_double("scene_padding", 0.005, 0.0, 0.05, "safety distance to the scene (m)"),
+          param_double("scene_padding", 0.005, 0.0, 0.02, "safety distance to the scene (m)"),
           param_int("planner_attempts", 1, 0, 10,
                     "IK solutions per command for which a blocked straight path is planned around (RRT-Connect)"),
           param_int("planner_iterations", 800, 10, 100000, "RRT-Connect iteration budget per attempt"),

@@ -33,7 +33,8 @@ struct Contact {
 };
 
 struct CollisionCheckerOptions {
-  /// Safety distance to the scene: closer than this counts as a collision (metres).
+  /// Safety distance to the scene: closer than this counts as a collision
+  /// (metres, at most 0.02: Bullet pads its broadphase boxes by that much).
   double padding = 0.0;
   /// The same between the arm's own links (their boxes are already generous).
   double self_padding = 0.0;
