@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -34,7 +35,11 @@ std::string slurp(const fs::path& f) {
   return s;
 }
 const std::string kFixtures = std::string("--plugin-path ") + BCSE_FIXTURE_DIR + "/good ";
-const fs::path kErr = fs::temp_directory_path() / "bcse-cli-test.err";
+// ctest runs tests in parallel processes: each gets its own stderr file.
+fs::path err_file() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return fs::temp_directory_path() / ("bcse-cli-" + std::string(info->name()) + "-" + std::to_string(getpid()) + ".err");
+}
 }  // namespace
 
 TEST(Cli, VersionAndHelp) {
@@ -62,6 +67,7 @@ TEST(Cli, PluginsJsonListsPortsAndParams) {
 }
 
 TEST(Cli, BrokenPluginOnThePathIsNamedAndFails) {
+  const fs::path kErr = err_file();
   Result r = bcse(std::string("--plugin-path ") + BCSE_FIXTURE_DIR + "/wrong_abi plugins", kErr.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(slurp(kErr).find("error: broken plugin " + std::string(BCSE_FIXTURE_DIR) + "/wrong_abi/wrong_abi.so"),
@@ -71,6 +77,7 @@ TEST(Cli, BrokenPluginOnThePathIsNamedAndFails) {
 TEST(Cli, ValidateExitCodesAndLocatedErrorsOnStderr) {
   const std::string good = std::string(BCSE_TEST_PIPELINES) + "/good/base.yaml";
   const std::string bad = std::string(BCSE_TEST_PIPELINES) + "/bad/unknown_param.yaml";
+  const fs::path kErr = err_file();
   EXPECT_EQ(bcse(kFixtures + "validate " + good).code, 0);
   Result r = bcse(kFixtures + "validate " + good + " " + bad, kErr.string());
   EXPECT_EQ(r.code, 2);
