@@ -1,11 +1,18 @@
 #include "texture.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 
 namespace bcse::world::detail {
 
 namespace {
+
+// floor without a libm call (no SSE4.1 round instruction at the default -march).
+inline float ffloor(float x) {
+  const float i = static_cast<float>(static_cast<int>(x));
+  return i > x ? i - 1.f : i;
+}
 
 float hash3(int x, int y, int z) {
   std::uint32_t h = static_cast<std::uint32_t>(x) * 0x8da6b343u ^ static_cast<std::uint32_t>(y) * 0xd8163841u ^
@@ -16,21 +23,35 @@ float hash3(int x, int y, int z) {
   return static_cast<float>(h & 0xffffff) / static_cast<float>(0xffffff);
 }
 
-// Trilinear value noise, two octaves: gives blob features a point tracker can follow.
-float value_noise(const Eigen::Vector3f& q) {
-  const Eigen::Vector3f f(std::floor(q.x()), std::floor(q.y()), std::floor(q.z()));
-  const Eigen::Vector3f t = q - f;
-  const Eigen::Vector3f s = t.array() * t.array() * (3.f - 2.f * t.array());
-  const int x = static_cast<int>(f.x()), y = static_cast<int>(f.y()), z = static_cast<int>(f.z());
-  float c[2][2][2];
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j)
-      for (int k = 0; k < 2; ++k) c[i][j][k] = hash3(x + i, y + j, z + k);
-  auto lerp = [](float a, float b, float u) { return a + (b - a) * u; };
-  const float x00 = lerp(c[0][0][0], c[1][0][0], s.x()), x10 = lerp(c[0][1][0], c[1][1][0], s.x());
-  const float x01 = lerp(c[0][0][1], c[1][0][1], s.x()), x11 = lerp(c[0][1][1], c[1][1][1], s.x());
-  return lerp(lerp(x00, x10, s.y()), lerp(x01, x11, s.y()), s.z());
+// Lattice values of the noise, 32^3, periodic: a table lookup is much cheaper than hashing the
+// eight corners of every shaded point (texturing dominated the render time).
+const std::array<float, 32 * 32 * 32>& lattice() {
+  static const std::array<float, 32 * 32 * 32> t = [] {
+    std::array<float, 32 * 32 * 32> v{};
+    for (int z = 0; z < 32; ++z)
+      for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) v[(z * 32 + y) * 32 + x] = hash3(x, y, z);
+    return v;
+  }();
+  return t;
 }
+
+// Trilinear value noise: gives blob features a point tracker can follow.
+float value_noise(const Eigen::Vector3f& q) {
+  const auto& L = lattice();
+  const float fx = ffloor(q.x()), fy = ffloor(q.y()), fz = ffloor(q.z());
+  const float tx = q.x() - fx, ty = q.y() - fy, tz = q.z() - fz;
+  const float sx = tx * tx * (3.f - 2.f * tx), sy = ty * ty * (3.f - 2.f * ty), sz = tz * tz * (3.f - 2.f * tz);
+  const int x0 = static_cast<int>(fx) & 31, y0 = static_cast<int>(fy) & 31, z0 = static_cast<int>(fz) & 31;
+  const int x1 = (x0 + 1) & 31, y1 = (y0 + 1) & 31, z1 = (z0 + 1) & 31;
+  auto at = [&](int x, int y, int z) { return L[(z * 32 + y) * 32 + x]; };
+  auto lerp = [](float a, float b, float u) { return a + (b - a) * u; };
+  const float x00 = lerp(at(x0, y0, z0), at(x1, y0, z0), sx), x10 = lerp(at(x0, y1, z0), at(x1, y1, z0), sx);
+  const float x01 = lerp(at(x0, y0, z1), at(x1, y0, z1), sx), x11 = lerp(at(x0, y1, z1), at(x1, y1, z1), sx);
+  return lerp(lerp(x00, x10, sy), lerp(x01, x11, sy), sz);
+}
+
+float fract(float x) { return x - ffloor(x); }
 
 }  // namespace
 
@@ -44,17 +65,15 @@ Eigen::Vector3f albedo(const Material& m, const Eigen::Vector3f& p) {
     case TextureKind::Solid:
       return a;
     case TextureKind::Checker: {
-      const int k = static_cast<int>(std::floor(q.x())) + static_cast<int>(std::floor(q.y())) +
-                    static_cast<int>(std::floor(q.z()));
+      const int k = static_cast<int>(ffloor(q.x())) + static_cast<int>(ffloor(q.y())) + static_cast<int>(ffloor(q.z()));
       w = (k & 1) ? 1.f : 0.f;
       break;
     }
     case TextureKind::Stripes:
-      w = 0.5f + 0.5f * std::sin(6.2831853f * (q.x() + 0.7f * q.y() + 0.3f * q.z()));
-      w = w > 0.5f ? 1.f : 0.f;
+      w = fract(q.x() + 0.7f * q.y() + 0.3f * q.z()) < 0.5f ? 1.f : 0.f;
       break;
     case TextureKind::Dots: {
-      const Eigen::Vector3f r(q.x() - std::round(q.x()), q.y() - std::round(q.y()), q.z() - std::round(q.z()));
+      const Eigen::Vector3f r(fract(q.x() + 0.5f) - 0.5f, fract(q.y() + 0.5f) - 0.5f, fract(q.z() + 0.5f) - 0.5f);
       w = r.norm() < 0.3f ? 1.f : 0.f;
       break;
     }
@@ -63,7 +82,7 @@ Eigen::Vector3f albedo(const Material& m, const Eigen::Vector3f& p) {
       break;
     case TextureKind::Wood: {
       const float ring = std::sqrt(q.y() * q.y() + q.z() * q.z()) + 1.5f * value_noise(q * 0.5f);
-      w = 0.5f + 0.5f * std::sin(6.2831853f * ring);
+      w = 1.f - 2.f * std::abs(fract(ring) - 0.5f);  // triangle wave: rings without a sin per pixel
       break;
     }
   }
