@@ -1,31 +1,68 @@
-# The main job until the simulated world lands: a bounded search loop over a
-# seeded coin, exercising calls, a loop with a budget and a branch.
+# The main job: event-referential grasping on the built-in scene.
+#
+# The wrist camera records the person's events from the observation pose; video
+# reasoning (Record, Select, Locate, Point) finds the target in the last frame,
+# the pixel is lifted with valid depth to the action point p*, scored against
+# the target's annotated 3D box, and grasped. In simulation the reasoner is the
+# oracle (ground truth through a miss-rate and pixel-noise model), so results
+# are marked as having used ground truth. Hidden targets need event-conditioned
+# active perception (its stages are not in the tree yet): here they fail with
+# the reason recorded.
 bcse: 1
 name: main
-description: Toy bounded search (std stages only); the main job until the simulated world exists.
+description: Video reasoning, lifting and a top-down grasp on the built-in scene (oracle reasoner).
 stages:
-  sensor:
-    plugin: std.chance
-    params: {p: 0.35}
-  views:
-    plugin: std.counter
-    params: {limit: 6}
+  robot:
+    plugin: robot_driver.sim
+  reasoner:
+    plugin: reasoner.oracle
+    params: {miss_rate: 0.0, pixel_noise: 1.0}
+  lift:
+    plugin: std.lift
+  localization:
+    plugin: metric.localization
+  grasps:
+    plugin: grasp.topdown
+  fail:
+    plugin: std.flag
+  no_point:
+    plugin: std.text
+    params: {text: "no valid depth at the pointed pixel"}
+  not_visible:
+    plugin: std.text
+    params: {text: "target not visible in the initial view (event-conditioned active perception is not in the tree yet)"}
 program:
-  - loop: search
-    budget: 6
-    until: found
-    do:
-      - call: views.next
-        out: {count: views_used, done: budget_spent}
-      - call: sensor.draw
-        out: {hit: found}
-  - if: found
+  - call: robot.history                 # video, initial
+  - call: reasoner.record               # events
+  - call: reasoner.select               # target, cue
+  - call: reasoner.locate               # box, found
+    in: {frame: initial}
+  - call: reasoner.point                # Point in the crop first ...
+    in: {frame: initial, box: box}
+  - if: not visible                     # ... then in the full image
     then:
-      - call: views.next
-        out: {count: views_total, done: over}
+      - call: reasoner.point
+        in: {frame: initial}
+  - if: visible
+    then:
+      - call: lift.lift                 # point (p*), valid
+        in: {frame: initial}
+      - call: localization.check        # inside, distance
+      - if: valid
+        then:
+          - call: grasps.propose
+          - call: robot.grasp           # lifted, reason
+        else:
+          - call: fail.get
+            out: {value: lifted}
+          - call: no_point.get
+            out: {value: reason}
     else:
-      - call: views.next
-        out: {count: views_total, done: over}
+      - call: fail.get
+        out: {value: lifted}
+      - call: not_visible.get
+        out: {value: reason}
 result:
-  success: found
-  record: [found, views_used]
+  success: lifted
+  cause: reason
+  record: [target, cue, visible, point, valid, inside, distance, lifted, reason]

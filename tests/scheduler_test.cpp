@@ -237,3 +237,20 @@ result: {success: ok}
   EXPECT_EQ(s.episodes[0].status, EpisodeResult::Status::Error);
   EXPECT_EQ(s.episodes[0].cause, "program[0] (liar.go): stage wrote output 'y' as int, but declares it double");
 }
+
+TEST(Scheduler, FailedEpisodeCauseIncludesThePipelinesReason) {
+  fs::path f = write_temp("cause.yaml", R"(bcse: 1
+stages:
+  src: {plugin: fixture.source, params: {value: -2}}
+program:
+  - call: src.emit
+  - call: src.greet
+result:
+  success: flag
+  cause: text
+)");
+  Pipeline p = load_pipeline(f, registry());
+  RunSummary s = run_pipeline(p, registry(), {});
+  EXPECT_EQ(s.episodes[0].status, EpisodeResult::Status::Failed);
+  EXPECT_EQ(s.episodes[0].cause, "'flag' is false: hello");
+}

@@ -19,7 +19,7 @@ const std::vector<std::string> kStageKeys = {"plugin", "params"};
 const std::vector<std::string> kCallKeys = {"call", "in", "out"};
 const std::vector<std::string> kIfKeys = {"if", "then", "else"};
 const std::vector<std::string> kLoopKeys = {"loop", "budget", "until", "do"};
-const std::vector<std::string> kResultKeys = {"success", "record"};
+const std::vector<std::string> kResultKeys = {"success", "cause", "record"};
 
 struct StageOverlay {
   std::string name;
@@ -36,6 +36,7 @@ struct FileDoc {
   std::optional<std::vector<Step>> program;
   Loc program_loc;
   std::optional<Condition> success;
+  std::optional<Condition> cause;
   std::optional<std::vector<std::pair<std::string, Loc>>> record;
   std::vector<fs::path> plugin_path;
 };
@@ -333,6 +334,11 @@ class FileParser {
     for_each_key(v, kResultKeys, "result key", [&](const std::string& key, const YAML::Node&, const YAML::Node& val) {
       if (key == "success") {
         if (auto c = condition(val, "a bool value name")) doc.success = c;
+      } else if (key == "cause") {
+        if (auto c = condition(val, "a string value name")) {
+          if (c->negate) d_.error(c->loc, "'cause' takes a string value name, not 'not NAME'");
+          doc.cause = c;
+        }
       } else if (key == "record") {
         std::vector<std::pair<std::string, Loc>> rec;
         if (!val.IsSequence()) d_.error(loc(val), "expected a list of value names to record");
@@ -376,6 +382,7 @@ void merge(Pipeline& p, FileDoc&& doc, Diagnostics& d) {
     p.program_loc = doc.program_loc;
   }
   if (doc.success) p.success = doc.success;
+  if (doc.cause) p.cause = doc.cause;
   if (doc.record) p.record = std::move(*doc.record);
 }
 

@@ -163,6 +163,15 @@ class ProgramChecker {
     } else {
       d_.error({p_.file.string(), 1, 1}, "pipeline has no 'result: success: VALUE', the bool that says an episode succeeded");
     }
+    if (p_.cause) {
+      const Condition& c = *p_.cause;
+      if (!f.definite.count(c.value) && !f.maybe.count(c.value) && !unresolved_)
+        d_.error(c.loc, "result 'cause' names value '" + c.value + "', which the program never writes" +
+                            did_you_mean(c.value, all_values()));
+      auto it = types_.find(c.value);
+      if (it != types_.end() && it->second != "string")
+        d_.error(c.loc, "result 'cause' needs a string value, but '" + c.value + "' is " + it->second);
+    }
     for (const auto& [name, loc] : p_.record)
       if (!f.definite.count(name) && !f.maybe.count(name) && !unresolved_)
         d_.error(loc, "recorded value '" + name + "' is never written by the program" + did_you_mean(name, all_values()));

@@ -94,6 +94,7 @@ std::string to_yaml(const Pipeline& p) {
   if (p.success) {
     e << YAML::Key << "result" << YAML::Value << YAML::BeginMap;
     e << YAML::Key << "success" << YAML::Value << cond(*p.success);
+    if (p.cause) e << YAML::Key << "cause" << YAML::Value << p.cause->value;
     if (!p.record.empty()) {
       e << YAML::Key << "record" << YAML::Value << YAML::Flow << YAML::BeginSeq;
       for (const auto& [n, l] : p.record) e << n;

@@ -239,7 +239,13 @@ RunSummary run_pipeline(const Pipeline& p, const Registry& registry, const RunOp
       interp.exec(p.program, 0);
       bool ok = interp.truth(*p.success);
       r.status = ok ? EpisodeResult::Status::Success : EpisodeResult::Status::Failed;
-      if (!ok) r.cause = "'" + std::string(p.success->negate ? "not " : "") + p.success->value + "' is false";
+      if (!ok) {
+        r.cause = "'" + std::string(p.success->negate ? "not " : "") + p.success->value + "' is false";
+        // The pipeline's own explanation, when the path taken wrote one.
+        if (p.cause)
+          if (auto it = interp.values.find(p.cause->value); it != interp.values.end() && !it->second.as<std::string>().empty())
+            r.cause += ": " + it->second.as<std::string>();
+      }
     } catch (const std::exception& e) {
       r.status = EpisodeResult::Status::Error;
       r.cause = e.what();

@@ -43,3 +43,15 @@ void Flag::configure(const Params& params, Context&) { value_ = params.get_bool(
 void Flag::run(std::string_view, Io& io, Context&) { io.out("value", value_); }
 
 }  // namespace bcse::std_stages
+
+namespace bcse::std_stages {
+
+StageSpec Text::spec() {
+  return {"std.text", "generic", "a string constant",
+          {param_string("text", "", {}, "the constant")},
+          {{"get", "the constant", {out_port("value", "string", "the constant")}}}};
+}
+void Text::configure(const Params& params, Context&) { text_ = params.get_string("text"); }
+void Text::run(std::string_view, Io& io, Context&) { io.out("value", text_); }
+
+}  // namespace bcse::std_stages

@@ -56,6 +56,17 @@ class Flag : public Stage {
   bool value_ = false;
 };
 
+/// A string constant, e.g. the reason written by a branch that gives up.
+class Text : public Stage {
+ public:
+  static StageSpec spec();
+  void configure(const Params& params, Context& ctx) override;
+  void run(std::string_view op, Io& io, Context& ctx) override;
+
+ private:
+  std::string text_;
+};
+
 void register_stages(Registrar& r);
 
 }  // namespace bcse::std_stages

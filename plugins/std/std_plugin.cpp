@@ -7,6 +7,7 @@ void register_stages(Registrar& r) {
   r.add<Chance>(Chance::spec());
   r.add<Counter>(Counter::spec());
   r.add<Flag>(Flag::spec());
+  r.add<Text>(Text::spec());
 }
 
 }  // namespace bcse::std_stages

@@ -77,3 +77,8 @@ TEST(StdFlag, GivesItsConstant) {
   EXPECT_TRUE(StageHarness::of<std_stages::Flag>({{"value", "true"}}).run("get").at("value").as<bool>());
   EXPECT_FALSE(StageHarness::of<std_stages::Flag>().run("get").at("value").as<bool>());
 }
+
+TEST(StdText, GivesItsConstant) {
+  EXPECT_EQ(StageHarness::of<std_stages::Text>({{"text", "not visible"}}).run("get").at("value").as<std::string>(),
+            "not visible");
+}

@@ -73,6 +73,7 @@ struct Pipeline {
   std::vector<Step> program;
   Loc program_loc;
   std::optional<Condition> success;  ///< result.success
+  std::optional<Condition> cause;    ///< result.cause: a string value explaining a failed episode
   std::vector<std::pair<std::string, Loc>> record;  ///< result.record
   std::vector<std::filesystem::path> plugin_path;  ///< absolute
   std::map<std::string, std::string> value_types;  ///< after validation: every value's type
