@@ -5,6 +5,7 @@
 #include <bcse/robot/collision_checker.hpp>
 #include <bcse/robot/grasp_simulator.hpp>
 #include <bcse/robot/robot_model.hpp>
+#include <bcse/robot/safe_arm.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -60,6 +61,24 @@ static void BM_CheckPath(benchmark::State& state) {
   state.counters["samples/path"] = static_cast<double>(samples) / static_cast<double>(n);
 }
 BENCHMARK(BM_CheckPath)->Unit(benchmark::kMillisecond);
+
+// What move_camera costs in the driver: IK with every solution's whole path
+// checked (and the planner when the straight path is blocked).
+static void BM_PlanCameraMove(benchmark::State& state) {
+  auto checker = std::make_shared<CollisionChecker>(model());
+  checker->set_scene(fixtures::table_scene());
+  MotionOptions mo;
+  mo.planner_attempts = static_cast<int>(state.range(0));
+  SafeArm arm(model(), checker, views()[0].q, nullptr, mo);
+  size_t i = 1, ok = 0, n = 0;
+  for (auto _ : state) {
+    const auto r = arm.plan_camera_to(views()[i++ % views().size()].T_base_camera);
+    ok += r.ok;
+    ++n;
+  }
+  state.counters["success"] = static_cast<double>(ok) / static_cast<double>(n);
+}
+BENCHMARK(BM_PlanCameraMove)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);  // arg: planner attempts
 
 static void BM_SimulatedGrasp(benchmark::State& state) {
   const auto spec = GripperSpec::from_model(*model());

@@ -54,6 +54,7 @@ class SafeArm {
   /// Plans (IK + checks) without moving; the returned path is what would run.
   MotionResult plan_link_to(const std::string& link, const Pose& T_base_link) { return plan_link_from(q_, link, T_base_link); }
   MotionResult plan_along(const std::vector<JointVector>& waypoints) { return plan_along_from(q_, waypoints); }
+  MotionResult plan_camera_to(const Pose& T_base_camera) { return plan_link_to(model_->camera_link(), T_base_camera); }
   /// The same from another start, e.g. to plan a whole grasp before moving.
   MotionResult plan_link_from(const JointVector& from, const std::string& link, const Pose& T_base_link);
   MotionResult plan_along_from(const JointVector& from, const std::vector<JointVector>& waypoints);
