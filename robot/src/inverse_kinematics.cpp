@@ -71,6 +71,9 @@ IkResult RobotModel::ik(const std::string& link, const Pose& T_base_link, const 
   Eigen::Matrix<double, 6, 1> L;
   L << 1, 1, 1, 0.1, 0.1, 0.1;
   KDL::ChainIkSolverPos_LMA solver(c.chain, L, 1e-7, options.max_iterations, 1e-15);
+  // Near the rim of the workspace LMA creeps: a second, longer run from an
+  // almost-converged answer finishes it.
+  KDL::ChainIkSolverPos_LMA polisher(c.chain, L, 1e-9, 4 * options.max_iterations, 1e-15);
   const KDL::Frame goal = to_kdl(T_base_link);
   const JointVector ref = clamp_to_limits(seed);
 
@@ -91,6 +94,18 @@ IkResult RobotModel::ik(const std::string& link, const Pose& T_base_link, const 
     }
     ++result.seeds_tried;
     solver.CartToJnt(q_init, goal, q_out);  // the return code is not trusted: FK decides
+    {
+      JointVector raw(n);
+      for (size_t i = 0; i < n; ++i) raw[i] = q_out(static_cast<unsigned>(i));
+      const Pose T0 = fk(raw, link);
+      const double pe0 = position_distance(T0, T_base_link), re0 = rotation_distance(T0, T_base_link);
+      const bool close = pe0 < 0.01 && re0 < 0.1;
+      const bool done = pe0 <= options.position_tolerance && re0 <= options.orientation_tolerance;
+      if (close && !done) {
+        KDL::JntArray again = q_out;
+        polisher.CartToJnt(again, goal, q_out);
+      }
+    }
     JointVector q(n);
     for (size_t i = 0; i < n; ++i) {
       const JointLimits& l = impl_->limits[i];

@@ -297,6 +297,13 @@ GraspResult SimRobotDriver::grasp(const Grasp& requested, Context& ctx) {
       break;
     }
     if (first_reason.empty()) first_reason = reason;
+    const Vec3 t = candidate.T_base_grasp.translation(), a = candidate.T_base_grasp.linear().col(2),
+               y = candidate.T_base_grasp.linear().col(1);
+    std::ostringstream s;
+    s.precision(3);
+    s << "grasp at (" << t.x() << ", " << t.y() << ", " << t.z() << ") approach (" << a.x() << ", " << a.y() << ", "
+      << a.z() << ") closing (" << y.x() << ", " << y.y() << ", " << y.z() << "): " << reason;
+    ctx.log(LogLevel::Debug, s.str());
   }
   if (!plan) return {false, false, first_reason};
   checker_->set_gripper_value(model_->gripper_value_for_width(g.width));
