@@ -60,6 +60,7 @@ void BM_History96Frames(benchmark::State& state) {
     // Stretch the idle tail so the video has exactly 96 frames.
     HistoryOptions o;
     o.speed = 1.35;
+    o.still_after = 0.45;
     state.ResumeTiming();
     const std::clock_t c0 = std::clock();
     const History h = w.play_history(o);

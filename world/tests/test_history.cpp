@@ -116,3 +116,33 @@ TEST(History, DeterministicFramesForTheSameSeed) {
   EXPECT_EQ(a.first, c.first);    // colour does not depend on the noise seed
   EXPECT_NE(a.second, c.second);  // depth noise does
 }
+
+TEST(History, MoveTakeOutAndPutIntoReachTheirOutcomes) {
+  const Scene s = parse_scene(R"(
+occluders:
+  - {name: basket, type: basket, size: [0.16, 0.16, 0.08], thickness: 0.008, position: [0.62, 0.15]}
+objects:
+  - {name: ball, type: sphere, radius: 0.028, position: [0.45, 0.1]}
+  - {name: block, type: box, size: [0.05, 0.05, 0.05], position: [0.45, -0.1]}
+  - {name: cup, type: cup, radius: 0.045, height: 0.09, thickness: 0.005, position: [0.62, -0.15]}
+events:
+  - {action: put_into, object: ball, other: basket}
+  - {action: move, object: block, to: [0.5, -0.02], yaw: 30}
+  - {action: take_out, object: ball, other: basket, to: [0.4, 0.02]}
+  - {action: cover, object: cup, other: block}
+)", "inline.yaml", ".");
+  World w(s);
+  HistoryOptions o;
+  o.speed = 3.0;
+  o.render_video = false;
+  const History h = w.play_history(o);
+  for (const auto& m : test::event_outcome_problems(s, h)) ADD_FAILURE() << m;
+  // Mid-way the ball was inside the basket: between the first and the third event.
+  const auto& after_put = h.truth[static_cast<std::size_t>(h.events[0].t_end * 15.0)];
+  EXPECT_LT((after_put.poses[s.find("ball")].translation().head<2>() - Eigen::Vector2d(0.62, 0.15)).norm(), 0.06);
+  EXPECT_GT(after_put.poses[s.find("ball")].translation().z(), 0.008 + 0.02);
+  // The moved block kept its height (slid, not lifted) and turned by the requested yaw.
+  const bcse::Pose block = h.truth[static_cast<std::size_t>(h.events[1].t_end * 15.0)].poses[s.find("block")];
+  EXPECT_NEAR(block.translation().z(), 0.025, 0.004);
+  EXPECT_NEAR(std::atan2(block.linear()(1, 0), block.linear()(0, 0)) * 180 / M_PI, 30.0, 3.0);
+}
