@@ -17,8 +17,8 @@ target_link_libraries(world_tests PRIVATE bcse_world GTest::gtest_main)
 target_compile_definitions(world_tests PRIVATE ${BCSE_WORLD_TEST_DEFS})
 gtest_discover_tests(world_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-# Generator runs play and render many candidate scenes: slow.
-add_executable(world_slow_tests test_generator.cpp)
-target_link_libraries(world_slow_tests PRIVATE bcse_world GTest::gtest_main)
-target_compile_definitions(world_slow_tests PRIVATE ${BCSE_WORLD_TEST_DEFS})
-gtest_discover_tests(world_slow_tests PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
+# The generator plays candidate scenes (without rendering the video): a few seconds each.
+add_executable(world_generator_tests test_generator.cpp)
+target_link_libraries(world_generator_tests PRIVATE bcse_world GTest::gtest_main)
+target_compile_definitions(world_generator_tests PRIVATE ${BCSE_WORLD_TEST_DEFS})
+gtest_discover_tests(world_generator_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
