@@ -81,17 +81,10 @@ IkResult RobotModel::ik(const std::string& link, const Pose& T_base_link, const 
   std::vector<JointVector> found;
   int rejected = 0;
   double best_pos = std::numeric_limits<double>::infinity(), best_rot = best_pos;
-  const int total = 1 + std::max(0, options.num_seeds);
-  for (int s = 0; s < total; ++s) {
-    for (size_t i = 0; i < n; ++i) {
-      const JointLimits& l = impl_->limits[i];
-      if (s == 0) {
-        q_init(static_cast<unsigned>(i)) = ref[i];
-      } else {
-        const double lo = std::max(l.lower, -kPi), hi = std::min(l.upper, kPi);
-        q_init(static_cast<unsigned>(i)) = lo + (hi - lo) * halton(s, kPrimes[i % 12]);
-      }
-    }
+  const size_t wanted = static_cast<size_t>(std::max(1, options.solutions_to_compare));
+  // One LMA run from `start`; true when enough solutions are collected.
+  auto attempt = [&](const JointVector& start) {
+    for (size_t i = 0; i < n; ++i) q_init(static_cast<unsigned>(i)) = start[i];
     ++result.seeds_tried;
     solver.CartToJnt(q_init, goal, q_out);  // the return code is not trusted: FK decides
     {
@@ -111,20 +104,31 @@ IkResult RobotModel::ik(const std::string& link, const Pose& T_base_link, const 
       const JointLimits& l = impl_->limits[i];
       q[i] = nearest_equivalent(q_out(static_cast<unsigned>(i)), ref[i], l.lower, l.upper);
     }
-    if (!within_limits(q)) continue;
+    if (!within_limits(q)) return false;
     const Pose T = fk(q, link);
     const double pe = position_distance(T, T_base_link), re = rotation_distance(T, T_base_link);
     if (pe + re < best_pos + best_rot) {
       best_pos = pe;
       best_rot = re;
     }
-    if (pe > options.position_tolerance || re > options.orientation_tolerance) continue;
+    if (pe > options.position_tolerance || re > options.orientation_tolerance) return false;
     if (options.accept && !options.accept(q)) {
       ++rejected;
-      continue;
+      return false;
     }
     found.push_back(std::move(q));
-    if (static_cast<int>(found.size()) >= std::max(1, options.solutions_to_compare)) break;
+    return found.size() >= wanted;
+  };
+  const int total = 1 + std::max(0, options.num_seeds);
+  bool enough = attempt(ref);
+  for (int s = 1; s < total && !enough; ++s) {
+    JointVector start(n);
+    for (size_t i = 0; i < n; ++i) {
+      const JointLimits& l = impl_->limits[i];
+      const double lo = std::max(l.lower, -kPi), hi = std::min(l.upper, kPi);
+      start[i] = lo + (hi - lo) * halton(s, kPrimes[i % 12]);
+    }
+    enough = attempt(start);
   }
   if (found.empty()) {
     if (rejected > 0) {
