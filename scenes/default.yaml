@@ -1,4 +1,5 @@
-# Built-in demo scene: a person moves a mug, puts the pear into the basket and covers a ball with a cup.
+# Built-in demo scene: a person moves a mug, slides the flower, puts the pear into the basket and
+# covers a ball with a cup.
 name: default
 description: demo tabletop with a mug, a cup, a pear, a flower, a ball, a basket and a wall
 seed: 1
@@ -31,7 +32,7 @@ objects:
     radius: 0.04
     height: 0.09
     thickness: 0.006
-    position: [0.45, 0.12]
+    position: [0.45, 0.14]
     yaw: -90
     mass: 0.3
     friction: 0.8
@@ -41,13 +42,13 @@ objects:
     radius: 0.045
     height: 0.1
     thickness: 0.005
-    position: [0.4, -0.06]
+    position: [0.4, -0.08]
     mass: 0.2
     material: {color: [40, 70, 200], color2: [230, 230, 250], texture: stripes, scale: 0.02}
   - name: pear
     type: mesh
     file: meshes/pear.obj
-    position: [0.55, 0.0]
+    position: [0.55, 0.07]
     mass: 0.18
     material: {color: [190, 200, 60], color2: [120, 140, 30], texture: noise, scale: 0.01}
   - name: ball
@@ -60,13 +61,14 @@ objects:
     type: flower
     length: 0.2
     radius: 0.025
-    position: [0.6, 0.02]
-    yaw: 60
+    position: [0.58, -0.12]
+    yaw: 90
     mass: 0.05
     material: {color: [230, 80, 170], color2: [250, 220, 240], texture: dots, scale: 0.008}
 events:
-  - {action: pick_and_place, object: red_mug, to: [0.52, 0.2]}
+  - {action: pick_and_place, object: red_mug, to: [0.5, 0.24]}
   - {action: put_into, object: pear, other: basket}
+  - {action: move, object: flower, to: [0.44, 0.02], yaw: -90}
   - {action: cover, object: blue_cup, other: ball}
 queries:
   - id: q_handle
@@ -76,6 +78,10 @@ queries:
   - id: q_cup
     instruction: "the cup that covers the ball"
     target: blue_cup
+    expect: visible
+  - id: q_stem
+    instruction: "the stem of the flower that was slid across the table"
+    target: flower.stem
     expect: visible
   - id: q_ball
     instruction: "the object that was covered last"

@@ -14,4 +14,4 @@ events:
   - {action: pick_and_place, object: pink_can, to: [0.62, -0.1]}
   - {action: pick_and_place, object: red_mug, to: [0.405, -0.038]}
 queries:
-  - {id: q1, instruction: "pick up the can that was first moved", target: pink_can, expect: hidden}
+  - {id: q1, instruction: "pick up the can that was moved first", target: pink_can, expect: hidden}

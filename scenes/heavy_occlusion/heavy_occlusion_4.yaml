@@ -14,4 +14,4 @@ events:
   - {action: pick_and_place, object: orange_pear, to: [0.62, 0.1]}
   - {action: pick_and_place, object: purple_mug, to: [0.37, 0.212]}
 queries:
-  - {id: q1, instruction: "pick up the pear that was first moved", target: orange_pear, expect: hidden}
+  - {id: q1, instruction: "pick up the pear that was moved first", target: orange_pear, expect: hidden}

@@ -5,17 +5,17 @@ fps: 15
 table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
 camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
 occluders:
-  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.19], position: [0.65, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
-  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.19], position: [0.68, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.22], position: [0.6, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.22], position: [0.63, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
 objects:
-  - {name: orange_ball, type: sphere, radius: 0.028, mass: 0.1, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: checker, scale: 0.012}, position: [0.413275, -0.175967], yaw: 94}
-  - {name: purple_ball, type: sphere, radius: 0.027, mass: 0.1, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: checker, scale: 0.012}, position: [0.432399, 0.0876784], yaw: 31}
-  - {name: white_cup, type: cup, radius: 0.044, height: 0.083, thickness: 0.006, mass: 0.25, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: stripes, scale: 0.015}, position: [0.491334, 0.202883], yaw: -84}
-  - {name: pink_cup, type: cup, radius: 0.037, height: 0.089, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: stripes, scale: 0.015}, position: [0.49864, -0.0748892], yaw: -33}
+  - {name: green_mug, type: mug, radius: 0.045, height: 0.095, thickness: 0.006, mass: 0.25, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: dots, scale: 0.015}, position: [0.437356, 0.0994154], yaw: -94}
+  - {name: yellow_mug, type: mug, radius: 0.043, height: 0.09, thickness: 0.006, mass: 0.25, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: dots, scale: 0.015}, position: [0.52149, -0.208383], yaw: 14}
+  - {name: orange_can, type: cylinder, radius: 0.03, height: 0.1, mass: 0.2, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: stripes, scale: 0.02}, position: [0.528246, -0.0779526], yaw: 41}
+  - {name: purple_can, type: cylinder, radius: 0.03, height: 0.082, mass: 0.2, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: stripes, scale: 0.02}, position: [0.346236, -0.217637], yaw: -177}
 events:
-  - {action: pick_and_place, object: orange_ball, to: [0.73, 0.124]}
-  - {action: pick_and_place, object: purple_ball, to: [0.407, -0.033]}
-  - {action: pick_and_place, object: white_cup, to: [0.75, -0.134]}
+  - {action: pick_and_place, object: green_mug, to: [0.68, 0.149]}
+  - {action: pick_and_place, object: yellow_mug, to: [0.309, -0.035]}
+  - {action: pick_and_place, object: orange_can, to: [0.7, -0.143]}
 queries:
-  - {id: q1, instruction: "pick up the ball that was first moved", target: orange_ball, expect: hidden}
-  - {id: q2, instruction: "pick up the cup that was last moved", target: white_cup, expect: hidden}
+  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: green_mug.handle, expect: hidden}
+  - {id: q2, instruction: "pick up the can that was moved last", target: orange_can, expect: hidden}

@@ -5,17 +5,17 @@ fps: 15
 table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
 camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
 occluders:
-  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.19], position: [0.61, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
-  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.19], position: [0.64, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.22], position: [0.61, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.22], position: [0.64, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
 objects:
-  - {name: blue_ball, type: sphere, radius: 0.029, mass: 0.1, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: checker, scale: 0.012}, position: [0.365568, -0.145378], yaw: -139}
-  - {name: green_ball, type: sphere, radius: 0.026, mass: 0.1, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: checker, scale: 0.012}, position: [0.378236, 0.159689], yaw: -22}
-  - {name: yellow_cup, type: cup, radius: 0.041, height: 0.087, thickness: 0.006, mass: 0.25, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: stripes, scale: 0.015}, position: [0.39832, -0.0125587], yaw: -76}
-  - {name: orange_cup, type: cup, radius: 0.037, height: 0.096, thickness: 0.006, mass: 0.25, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: stripes, scale: 0.015}, position: [0.489656, 0.12949], yaw: -138}
+  - {name: pink_mug, type: mug, radius: 0.041, height: 0.092, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: dots, scale: 0.015}, position: [0.408623, 0.0784683], yaw: -121}
+  - {name: red_mug, type: mug, radius: 0.042, height: 0.09, thickness: 0.006, mass: 0.25, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: dots, scale: 0.015}, position: [0.31032, -0.161964], yaw: 85}
+  - {name: blue_cup, type: cup, radius: 0.043, height: 0.1, thickness: 0.006, mass: 0.25, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: stripes, scale: 0.015}, position: [0.455234, -0.0856105], yaw: 95}
+  - {name: green_cup, type: cup, radius: 0.042, height: 0.098, thickness: 0.006, mass: 0.25, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: stripes, scale: 0.015}, position: [0.491841, 0.207564], yaw: 143}
 events:
-  - {action: pick_and_place, object: blue_ball, to: [0.72, -0.129]}
-  - {action: pick_and_place, object: green_ball, to: [0.492, -0.201]}
-  - {action: pick_and_place, object: yellow_cup, to: [0.68, 0.16]}
+  - {action: pick_and_place, object: pink_mug, to: [0.72, -0.157]}
+  - {action: pick_and_place, object: red_mug, to: [0.512, -0.21]}
+  - {action: pick_and_place, object: green_cup, to: [0.68, 0.155]}
 queries:
-  - {id: q1, instruction: "pick up the ball that was first moved", target: blue_ball, expect: hidden}
-  - {id: q2, instruction: "pick up the cup that was last moved", target: yellow_cup, expect: hidden}
+  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: pink_mug.handle, expect: hidden}
+  - {id: q2, instruction: "pick up the cup that was moved last", target: green_cup, expect: hidden}

@@ -5,17 +5,17 @@ fps: 15
 table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
 camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
 occluders:
-  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.21], position: [0.61, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
-  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.21], position: [0.64, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.18], position: [0.64, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.18], position: [0.67, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
 objects:
-  - {name: white_ball, type: sphere, radius: 0.032, mass: 0.1, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: checker, scale: 0.012}, position: [0.382767, 0.0934289], yaw: 110}
-  - {name: pink_ball, type: sphere, radius: 0.028, mass: 0.1, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: checker, scale: 0.012}, position: [0.449615, 0.198397], yaw: 160}
-  - {name: red_cup, type: cup, radius: 0.038, height: 0.093, thickness: 0.006, mass: 0.25, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: stripes, scale: 0.015}, position: [0.379735, -0.0102543], yaw: 39}
-  - {name: blue_cup, type: cup, radius: 0.037, height: 0.093, thickness: 0.006, mass: 0.25, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: stripes, scale: 0.015}, position: [0.379762, -0.17242], yaw: -100}
+  - {name: white_mug, type: mug, radius: 0.036, height: 0.097, thickness: 0.006, mass: 0.25, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: dots, scale: 0.015}, position: [0.352445, -0.0982332], yaw: 113}
+  - {name: pink_mug, type: mug, radius: 0.037, height: 0.097, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: dots, scale: 0.015}, position: [0.457916, 0.213479], yaw: 124}
+  - {name: red_can, type: cylinder, radius: 0.03, height: 0.106, mass: 0.2, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: stripes, scale: 0.02}, position: [0.313142, 0.0585533], yaw: 112}
+  - {name: blue_can, type: cylinder, radius: 0.03, height: 0.1, mass: 0.2, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: stripes, scale: 0.02}, position: [0.485914, -0.136095], yaw: 4}
 events:
-  - {action: pick_and_place, object: pink_ball, to: [0.69, 0.14]}
-  - {action: pick_and_place, object: white_ball, to: [0.497, -0.181]}
-  - {action: pick_and_place, object: red_cup, to: [0.71, -0.124]}
+  - {action: pick_and_place, object: pink_mug, to: [0.72, 0.148]}
+  - {action: pick_and_place, object: white_mug, to: [0.452, 0.052]}
+  - {action: pick_and_place, object: red_can, to: [0.74, -0.14]}
 queries:
-  - {id: q1, instruction: "pick up the ball that was first moved", target: pink_ball, expect: hidden}
-  - {id: q2, instruction: "pick up the cup that was last moved", target: red_cup, expect: hidden}
+  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: pink_mug.handle, expect: hidden}
+  - {id: q2, instruction: "pick up the can that was moved last", target: red_can, expect: hidden}

@@ -8,14 +8,14 @@ occluders:
   - {name: wall_left, type: wall, size: [0.02, 0.24, 0.22], position: [0.62, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
   - {name: wall_right, type: wall, size: [0.02, 0.24, 0.22], position: [0.65, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
 objects:
-  - {name: green_ball, type: sphere, radius: 0.025, mass: 0.1, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: checker, scale: 0.012}, position: [0.459785, 0.144552], yaw: 25}
-  - {name: yellow_ball, type: sphere, radius: 0.026, mass: 0.1, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: checker, scale: 0.012}, position: [0.418, 0.0476346], yaw: 178}
-  - {name: orange_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: noise, scale: 0.01}, position: [0.395216, -0.101311], yaw: -10}
-  - {name: purple_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: noise, scale: 0.01}, position: [0.497739, -0.170968], yaw: -62}
+  - {name: green_mug, type: mug, radius: 0.037, height: 0.094, thickness: 0.006, mass: 0.25, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: dots, scale: 0.015}, position: [0.498847, 0.217671], yaw: 25}
+  - {name: yellow_mug, type: mug, radius: 0.038, height: 0.095, thickness: 0.006, mass: 0.25, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: dots, scale: 0.015}, position: [0.363943, 0.135035], yaw: -107}
+  - {name: orange_ball, type: sphere, radius: 0.03, mass: 0.1, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: checker, scale: 0.012}, position: [0.498832, -0.109322], yaw: -95}
+  - {name: purple_ball, type: sphere, radius: 0.027, mass: 0.1, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: checker, scale: 0.012}, position: [0.471321, -0.0117834], yaw: -83}
 events:
-  - {action: pick_and_place, object: green_ball, to: [0.73, -0.121]}
-  - {action: pick_and_place, object: yellow_ball, to: [0.38, 0.206]}
-  - {action: pick_and_place, object: purple_pear, to: [0.69, 0.155]}
+  - {action: pick_and_place, object: green_mug, to: [0.73, -0.137]}
+  - {action: pick_and_place, object: yellow_mug, to: [0.358, -0.112]}
+  - {action: pick_and_place, object: purple_ball, to: [0.69, 0.159]}
 queries:
-  - {id: q1, instruction: "pick up the ball that was first moved", target: green_ball, expect: hidden}
-  - {id: q2, instruction: "pick up the pear that was last moved", target: purple_pear, expect: hidden}
+  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: green_mug.handle, expect: hidden}
+  - {id: q2, instruction: "pick up the ball that was moved last", target: purple_ball, expect: hidden}

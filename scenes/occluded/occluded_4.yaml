@@ -5,17 +5,17 @@ fps: 15
 table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
 camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
 occluders:
-  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.19], position: [0.62, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
-  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.19], position: [0.65, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.19], position: [0.65, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.19], position: [0.68, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
 objects:
-  - {name: pink_ball, type: sphere, radius: 0.029, mass: 0.1, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: checker, scale: 0.012}, position: [0.418627, 0.202257], yaw: -134}
-  - {name: red_ball, type: sphere, radius: 0.03, mass: 0.1, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: checker, scale: 0.012}, position: [0.458999, 0.0271464], yaw: -44}
-  - {name: blue_block, type: box, size: [0.047, 0.047, 0.047], mass: 0.12, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: checker, scale: 0.015}, position: [0.444895, -0.124116], yaw: 168}
-  - {name: green_block, type: box, size: [0.057, 0.057, 0.057], mass: 0.12, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: checker, scale: 0.015}, position: [0.365891, 0.0918862], yaw: -116}
+  - {name: white_mug, type: mug, radius: 0.043, height: 0.087, thickness: 0.006, mass: 0.25, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: dots, scale: 0.015}, position: [0.48711, -0.127461], yaw: -155}
+  - {name: pink_mug, type: mug, radius: 0.038, height: 0.096, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: dots, scale: 0.015}, position: [0.325053, -0.168223], yaw: 87}
+  - {name: red_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: noise, scale: 0.01}, position: [0.382289, 0.142343], yaw: -25}
+  - {name: blue_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: noise, scale: 0.01}, position: [0.391023, 0.0396265], yaw: -7}
 events:
-  - {action: pick_and_place, object: pink_ball, to: [0.73, -0.141]}
-  - {action: pick_and_place, object: red_ball, to: [0.364, -0.21]}
-  - {action: pick_and_place, object: green_block, to: [0.69, 0.138]}
+  - {action: pick_and_place, object: pink_mug, to: [0.76, -0.138]}
+  - {action: pick_and_place, object: white_mug, to: [0.521, 0.179]}
+  - {action: pick_and_place, object: blue_pear, to: [0.72, 0.148]}
 queries:
-  - {id: q1, instruction: "pick up the ball that was first moved", target: pink_ball, expect: hidden}
-  - {id: q2, instruction: "pick up the block that was last moved", target: green_block, expect: hidden}
+  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: pink_mug.handle, expect: hidden}
+  - {id: q2, instruction: "pick up the pear that was moved last", target: blue_pear, expect: hidden}

@@ -5,17 +5,17 @@ fps: 15
 table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
 camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
 occluders:
-  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.18], position: [0.62, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
-  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.18], position: [0.65, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.18], position: [0.65, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.18], position: [0.68, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
 objects:
-  - {name: red_ball, type: sphere, radius: 0.026, mass: 0.1, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: checker, scale: 0.012}, position: [0.462324, -0.061702], yaw: -17}
-  - {name: blue_ball, type: sphere, radius: 0.029, mass: 0.1, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: checker, scale: 0.012}, position: [0.462287, 0.201887], yaw: -42}
-  - {name: green_block, type: box, size: [0.054, 0.054, 0.054], mass: 0.12, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: checker, scale: 0.015}, position: [0.393177, 0.129124], yaw: -155}
-  - {name: yellow_block, type: box, size: [0.053, 0.053, 0.053], mass: 0.12, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: checker, scale: 0.015}, position: [0.495389, 0.0845972], yaw: 143}
+  - {name: red_mug, type: mug, radius: 0.044, height: 0.098, thickness: 0.006, mass: 0.25, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: dots, scale: 0.015}, position: [0.440064, 0.0586803], yaw: -118}
+  - {name: blue_mug, type: mug, radius: 0.042, height: 0.095, thickness: 0.006, mass: 0.25, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: dots, scale: 0.015}, position: [0.337961, -0.149271], yaw: 121}
+  - {name: green_cup, type: cup, radius: 0.04, height: 0.096, thickness: 0.006, mass: 0.25, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: stripes, scale: 0.015}, position: [0.362402, 0.169155], yaw: 161}
+  - {name: yellow_cup, type: cup, radius: 0.043, height: 0.081, thickness: 0.006, mass: 0.25, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: stripes, scale: 0.015}, position: [0.530819, -0.114618], yaw: -138}
 events:
-  - {action: pick_and_place, object: blue_ball, to: [0.7, 0.121]}
-  - {action: pick_and_place, object: red_ball, to: [0.387, -0.182]}
-  - {action: pick_and_place, object: yellow_block, to: [0.72, -0.125]}
+  - {action: pick_and_place, object: blue_mug, to: [0.73, 0.128]}
+  - {action: pick_and_place, object: red_mug, to: [0.522, 0.214]}
+  - {action: pick_and_place, object: green_cup, to: [0.75, -0.123]}
 queries:
-  - {id: q1, instruction: "pick up the ball that was first moved", target: blue_ball, expect: hidden}
-  - {id: q2, instruction: "pick up the block that was last moved", target: yellow_block, expect: hidden}
+  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: blue_mug.handle, expect: hidden}
+  - {id: q2, instruction: "pick up the cup that was moved last", target: green_cup, expect: hidden}

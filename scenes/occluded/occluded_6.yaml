@@ -8,14 +8,14 @@ occluders:
   - {name: wall_left, type: wall, size: [0.02, 0.24, 0.2], position: [0.65, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
   - {name: wall_right, type: wall, size: [0.02, 0.24, 0.2], position: [0.68, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
 objects:
-  - {name: orange_ball, type: sphere, radius: 0.028, mass: 0.1, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: checker, scale: 0.012}, position: [0.452719, 0.0134506], yaw: 149}
-  - {name: purple_ball, type: sphere, radius: 0.03, mass: 0.1, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: checker, scale: 0.012}, position: [0.365051, -0.199107], yaw: 77}
-  - {name: white_block, type: box, size: [0.056, 0.056, 0.056], mass: 0.12, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: checker, scale: 0.015}, position: [0.477286, 0.193224], yaw: 130}
-  - {name: pink_block, type: box, size: [0.059, 0.059, 0.059], mass: 0.12, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: checker, scale: 0.015}, position: [0.36371, 0.169786], yaw: 123}
+  - {name: orange_mug, type: mug, radius: 0.042, height: 0.093, thickness: 0.006, mass: 0.25, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: dots, scale: 0.015}, position: [0.427337, 0.0938566], yaw: 149}
+  - {name: purple_mug, type: mug, radius: 0.036, height: 0.081, thickness: 0.006, mass: 0.25, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: dots, scale: 0.015}, position: [0.30015, -0.175389], yaw: 74}
+  - {name: white_can, type: cylinder, radius: 0.03, height: 0.081, mass: 0.2, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: stripes, scale: 0.02}, position: [0.517169, -0.00813666], yaw: -15}
+  - {name: pink_can, type: cylinder, radius: 0.03, height: 0.107, mass: 0.2, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: stripes, scale: 0.02}, position: [0.36605, -0.0531948], yaw: -170}
 events:
-  - {action: pick_and_place, object: orange_ball, to: [0.76, -0.145]}
-  - {action: pick_and_place, object: purple_ball, to: [0.465, -0.191]}
-  - {action: pick_and_place, object: pink_block, to: [0.72, 0.15]}
+  - {action: pick_and_place, object: purple_mug, to: [0.73, 0.138]}
+  - {action: pick_and_place, object: orange_mug, to: [0.48, -0.191]}
+  - {action: pick_and_place, object: pink_can, to: [0.75, -0.13]}
 queries:
-  - {id: q1, instruction: "pick up the ball that was first moved", target: orange_ball, expect: hidden}
-  - {id: q2, instruction: "pick up the block that was last moved", target: pink_block, expect: hidden}
+  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: purple_mug.handle, expect: hidden}
+  - {id: q2, instruction: "pick up the can that was moved last", target: pink_can, expect: hidden}

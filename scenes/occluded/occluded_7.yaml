@@ -5,17 +5,17 @@ fps: 15
 table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
 camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
 occluders:
-  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.2], position: [0.61, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
-  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.2], position: [0.64, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.19], position: [0.66, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.19], position: [0.69, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
 objects:
-  - {name: white_ball, type: sphere, radius: 0.031, mass: 0.1, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: checker, scale: 0.012}, position: [0.403216, -0.0755193], yaw: 167}
-  - {name: pink_ball, type: sphere, radius: 0.03, mass: 0.1, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: checker, scale: 0.012}, position: [0.46767, 0.206467], yaw: 32}
-  - {name: red_cup, type: cup, radius: 0.037, height: 0.09, thickness: 0.006, mass: 0.25, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: stripes, scale: 0.015}, position: [0.405368, 0.0362657], yaw: 143}
-  - {name: blue_cup, type: cup, radius: 0.045, height: 0.096, thickness: 0.006, mass: 0.25, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: stripes, scale: 0.015}, position: [0.48273, -0.155447], yaw: 161}
+  - {name: green_mug, type: mug, radius: 0.043, height: 0.088, thickness: 0.006, mass: 0.25, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: dots, scale: 0.015}, position: [0.500987, 0.0617441], yaw: 175}
+  - {name: yellow_mug, type: mug, radius: 0.043, height: 0.083, thickness: 0.006, mass: 0.25, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: dots, scale: 0.015}, position: [0.402037, -0.133065], yaw: 174}
+  - {name: orange_can, type: cylinder, radius: 0.03, height: 0.1, mass: 0.2, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: stripes, scale: 0.02}, position: [0.335305, 0.056915], yaw: -102}
+  - {name: purple_can, type: cylinder, radius: 0.03, height: 0.1, mass: 0.2, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: stripes, scale: 0.02}, position: [0.537192, -0.193084], yaw: 86}
 events:
-  - {action: pick_and_place, object: white_ball, to: [0.69, 0.129]}
-  - {action: pick_and_place, object: pink_ball, to: [0.372, 0.159]}
-  - {action: pick_and_place, object: blue_cup, to: [0.71, -0.15]}
+  - {action: pick_and_place, object: green_mug, to: [0.74, 0.132]}
+  - {action: pick_and_place, object: yellow_mug, to: [0.315, 0.21]}
+  - {action: pick_and_place, object: orange_can, to: [0.76, -0.123]}
 queries:
-  - {id: q1, instruction: "pick up the ball that was first moved", target: white_ball, expect: hidden}
-  - {id: q2, instruction: "pick up the cup that was last moved", target: blue_cup, expect: hidden}
+  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: green_mug.handle, expect: hidden}
+  - {id: q2, instruction: "pick up the can that was moved last", target: orange_can, expect: hidden}

@@ -8,14 +8,14 @@ occluders:
   - {name: wall_left, type: wall, size: [0.02, 0.24, 0.2], position: [0.66, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
   - {name: wall_right, type: wall, size: [0.02, 0.24, 0.2], position: [0.69, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
 objects:
-  - {name: pink_ball, type: sphere, radius: 0.026, mass: 0.1, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: checker, scale: 0.012}, position: [0.367742, -0.13425], yaw: 66}
-  - {name: red_ball, type: sphere, radius: 0.031, mass: 0.1, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: checker, scale: 0.012}, position: [0.419697, 0.127709], yaw: 38}
-  - {name: blue_can, type: cylinder, radius: 0.03, height: 0.087, mass: 0.2, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: stripes, scale: 0.02}, position: [0.489513, -0.0848104], yaw: -29}
-  - {name: green_can, type: cylinder, radius: 0.03, height: 0.1, mass: 0.2, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: stripes, scale: 0.02}, position: [0.370015, 0.216957], yaw: -168}
+  - {name: pink_mug, type: mug, radius: 0.039, height: 0.081, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: dots, scale: 0.015}, position: [0.346773, 0.0467217], yaw: 66}
+  - {name: red_mug, type: mug, radius: 0.04, height: 0.096, thickness: 0.006, mass: 0.25, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: dots, scale: 0.015}, position: [0.400846, -0.115241], yaw: 124}
+  - {name: blue_block, type: box, size: [0.05, 0.05, 0.05], mass: 0.12, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: checker, scale: 0.015}, position: [0.317169, 0.216957], yaw: 153}
+  - {name: green_block, type: box, size: [0.047, 0.047, 0.047], mass: 0.12, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: checker, scale: 0.015}, position: [0.472165, 0.176626], yaw: -62}
 events:
-  - {action: pick_and_place, object: red_ball, to: [0.74, 0.157]}
-  - {action: pick_and_place, object: pink_ball, to: [0.432, -0.2]}
-  - {action: pick_and_place, object: blue_can, to: [0.76, -0.151]}
+  - {action: pick_and_place, object: red_mug, to: [0.74, 0.136]}
+  - {action: pick_and_place, object: pink_mug, to: [0.53, -0.021]}
+  - {action: pick_and_place, object: blue_block, to: [0.76, -0.122]}
 queries:
-  - {id: q1, instruction: "pick up the ball that was first moved", target: red_ball, expect: hidden}
-  - {id: q2, instruction: "pick up the can that was last moved", target: blue_can, expect: hidden}
+  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: red_mug.handle, expect: hidden}
+  - {id: q2, instruction: "pick up the block that was moved last", target: blue_block, expect: hidden}

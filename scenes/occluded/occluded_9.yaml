@@ -5,17 +5,17 @@ fps: 15
 table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
 camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
 occluders:
-  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.18], position: [0.63, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
-  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.18], position: [0.66, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.19], position: [0.64, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.19], position: [0.67, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
 objects:
-  - {name: yellow_ball, type: sphere, radius: 0.026, mass: 0.1, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: checker, scale: 0.012}, position: [0.496454, 0.0398082], yaw: 148}
-  - {name: orange_ball, type: sphere, radius: 0.03, mass: 0.1, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: checker, scale: 0.012}, position: [0.405458, -0.207022], yaw: -68}
-  - {name: purple_can, type: cylinder, radius: 0.03, height: 0.108, mass: 0.2, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: stripes, scale: 0.02}, position: [0.44437, -0.0600702], yaw: -104}
-  - {name: white_can, type: cylinder, radius: 0.03, height: 0.1, mass: 0.2, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: stripes, scale: 0.02}, position: [0.369234, 0.0149246], yaw: -69}
+  - {name: pink_mug, type: mug, radius: 0.042, height: 0.08, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: dots, scale: 0.015}, position: [0.485893, 0.123854], yaw: 173}
+  - {name: red_mug, type: mug, radius: 0.045, height: 0.092, thickness: 0.006, mass: 0.25, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: dots, scale: 0.015}, position: [0.348725, -0.137542], yaw: -24}
+  - {name: blue_can, type: cylinder, radius: 0.03, height: 0.098, mass: 0.2, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: stripes, scale: 0.02}, position: [0.365734, 0.0124311], yaw: 87}
+  - {name: green_can, type: cylinder, radius: 0.03, height: 0.093, mass: 0.2, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: stripes, scale: 0.02}, position: [0.336563, 0.142984], yaw: 9}
 events:
-  - {action: pick_and_place, object: yellow_ball, to: [0.71, 0.15]}
-  - {action: pick_and_place, object: orange_ball, to: [0.399, 0.103]}
-  - {action: pick_and_place, object: white_can, to: [0.73, -0.127]}
+  - {action: pick_and_place, object: pink_mug, to: [0.75, -0.143]}
+  - {action: pick_and_place, object: red_mug, to: [0.533, -0.124]}
+  - {action: pick_and_place, object: blue_can, to: [0.71, 0.123]}
 queries:
-  - {id: q1, instruction: "pick up the ball that was first moved", target: yellow_ball, expect: hidden}
-  - {id: q2, instruction: "pick up the can that was last moved", target: white_can, expect: hidden}
+  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: pink_mug.handle, expect: hidden}
+  - {id: q2, instruction: "pick up the can that was moved last", target: blue_can, expect: hidden}

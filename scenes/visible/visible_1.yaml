@@ -5,16 +5,16 @@ fps: 15
 table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
 camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
 objects:
-  - {name: red_mug, type: mug, radius: 0.045, height: 0.08, thickness: 0.006, mass: 0.25, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: dots, scale: 0.015}, position: [0.445731, -0.0596287], yaw: -153}
-  - {name: blue_mug, type: mug, radius: 0.041, height: 0.089, thickness: 0.006, mass: 0.25, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: dots, scale: 0.015}, position: [0.393332, 0.110165], yaw: -134}
-  - {name: green_ball, type: sphere, radius: 0.028, mass: 0.1, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: checker, scale: 0.012}, position: [0.617662, 0.199772], yaw: -39}
-  - {name: yellow_ball, type: sphere, radius: 0.026, mass: 0.1, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: checker, scale: 0.012}, position: [0.694791, -0.0144762], yaw: 177}
-  - {name: orange_block, type: box, size: [0.048, 0.048, 0.048], mass: 0.12, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: checker, scale: 0.015}, position: [0.653547, 0.0856473], yaw: -141}
+  - {name: white_mug, type: mug, radius: 0.039, height: 0.098, thickness: 0.006, mass: 0.25, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: dots, scale: 0.015}, position: [0.408394, 0.218486], yaw: 159}
+  - {name: pink_mug, type: mug, radius: 0.045, height: 0.083, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: dots, scale: 0.015}, position: [0.456124, -0.0771232], yaw: -82}
+  - {name: red_ball, type: sphere, radius: 0.027, mass: 0.1, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: checker, scale: 0.012}, position: [0.662491, 0.0508409], yaw: -110}
+  - {name: blue_ball, type: sphere, radius: 0.031, mass: 0.1, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: checker, scale: 0.012}, position: [0.53205, -0.207016], yaw: -84}
+  - {name: green_cup, type: cup, radius: 0.046, height: 0.098, thickness: 0.006, mass: 0.25, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: stripes, scale: 0.015}, position: [0.670718, 0.213904], yaw: 149}
 events:
-  - {action: pick_and_place, object: blue_mug, to: [0.616, -0.139]}
-  - {action: pick_and_place, object: yellow_ball, to: [0.537, 0.087]}
-  - {action: pick_and_place, object: green_ball, to: [0.598, -0.011]}
+  - {action: pick_and_place, object: pink_mug, to: [0.628, -0.086]}
+  - {action: pick_and_place, object: green_cup, to: [0.515, 0.126]}
+  - {action: pick_and_place, object: blue_ball, to: [0.361, 0.075]}
 queries:
-  - {id: q1, instruction: "pick up the mug that was first moved", target: blue_mug, expect: visible}
-  - {id: q2, instruction: "pick up the ball that was second moved", target: yellow_ball, expect: visible}
-  - {id: q3, instruction: "pick up the ball that was last moved", target: green_ball, expect: visible}
+  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: pink_mug.handle, expect: visible}
+  - {id: q2, instruction: "pick up the cup that was moved second", target: green_cup, expect: visible}
+  - {id: q3, instruction: "pick up the ball that was moved last", target: blue_ball, expect: visible}

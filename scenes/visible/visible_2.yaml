@@ -7,12 +7,12 @@ camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
 objects:
   - {name: orange_mug, type: mug, radius: 0.039, height: 0.096, thickness: 0.006, mass: 0.25, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: dots, scale: 0.015}, position: [0.37302, 0.14519], yaw: -83}
   - {name: purple_mug, type: mug, radius: 0.039, height: 0.097, thickness: 0.006, mass: 0.25, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: dots, scale: 0.015}, position: [0.516878, -0.04379], yaw: -101}
-  - {name: white_ball, type: sphere, radius: 0.032, mass: 0.1, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: checker, scale: 0.012}, position: [0.636, 0.160937], yaw: 57}
-  - {name: pink_ball, type: sphere, radius: 0.025, mass: 0.1, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: checker, scale: 0.012}, position: [0.552355, 0.213137], yaw: -124}
-  - {name: red_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: noise, scale: 0.01}, position: [0.623378, -0.136095], yaw: -104}
+  - {name: white_cup, type: cup, radius: 0.046, height: 0.096, thickness: 0.006, mass: 0.25, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: stripes, scale: 0.015}, position: [0.65436, -0.151599], yaw: 57}
+  - {name: pink_cup, type: cup, radius: 0.037, height: 0.093, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: stripes, scale: 0.015}, position: [0.552355, 0.213137], yaw: -132}
+  - {name: red_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: noise, scale: 0.01}, position: [0.367672, -0.0057501], yaw: -104}
 events:
-  - {action: pick_and_place, object: purple_mug, to: [0.363, -0.095]}
-  - {action: pick_and_place, object: white_ball, to: [0.462, -0.157]}
+  - {action: pick_and_place, object: pink_cup, to: [0.396, -0.106]}
+  - {action: pick_and_place, object: red_pear, to: [0.605, 0.119]}
 queries:
-  - {id: q1, instruction: "pick up the mug that was first moved", target: purple_mug, expect: visible}
-  - {id: q2, instruction: "pick up the ball that was last moved", target: white_ball, expect: visible}
+  - {id: q1, instruction: "pick up the cup that was moved first", target: pink_cup, expect: visible}
+  - {id: q2, instruction: "pick up the pear that was moved last", target: red_pear, expect: visible}

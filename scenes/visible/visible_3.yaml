@@ -5,16 +5,16 @@ fps: 15
 table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
 camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
 objects:
-  - {name: blue_mug, type: mug, radius: 0.04, height: 0.089, thickness: 0.006, mass: 0.25, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: dots, scale: 0.015}, position: [0.614799, 0.217335], yaw: -93}
-  - {name: green_mug, type: mug, radius: 0.04, height: 0.081, thickness: 0.006, mass: 0.25, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: dots, scale: 0.015}, position: [0.383442, -0.0171679], yaw: 124}
-  - {name: yellow_ball, type: sphere, radius: 0.029, mass: 0.1, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: checker, scale: 0.012}, position: [0.470218, 0.145902], yaw: 93}
-  - {name: orange_ball, type: sphere, radius: 0.027, mass: 0.1, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: checker, scale: 0.012}, position: [0.511366, 0.0291665], yaw: -110}
-  - {name: purple_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: noise, scale: 0.01}, position: [0.61491, -0.201799], yaw: 97}
+  - {name: orange_mug, type: mug, radius: 0.037, height: 0.091, thickness: 0.006, mass: 0.25, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: dots, scale: 0.015}, position: [0.386957, 0.0224811], yaw: -8}
+  - {name: purple_mug, type: mug, radius: 0.037, height: 0.086, thickness: 0.006, mass: 0.25, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: dots, scale: 0.015}, position: [0.513377, -0.11993], yaw: 81}
+  - {name: white_block, type: box, size: [0.056, 0.056, 0.056], mass: 0.12, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: checker, scale: 0.015}, position: [0.644607, -0.139862], yaw: 129}
+  - {name: pink_block, type: box, size: [0.053, 0.053, 0.053], mass: 0.12, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: checker, scale: 0.015}, position: [0.653039, 0.175199], yaw: 31}
+  - {name: red_cup, type: cup, radius: 0.037, height: 0.098, thickness: 0.006, mass: 0.25, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: stripes, scale: 0.015}, position: [0.596357, -0.024937], yaw: -3}
 events:
-  - {action: pick_and_place, object: green_mug, to: [0.501, -0.129]}
-  - {action: pick_and_place, object: orange_ball, to: [0.643, -0.05]}
-  - {action: pick_and_place, object: yellow_ball, to: [0.375, 0.116]}
+  - {action: pick_and_place, object: purple_mug, to: [0.542, 0.099]}
+  - {action: pick_and_place, object: white_block, to: [0.376, -0.123]}
+  - {action: pick_and_place, object: red_cup, to: [0.374, 0.16]}
 queries:
-  - {id: q1, instruction: "pick up the mug that was first moved", target: green_mug, expect: visible}
-  - {id: q2, instruction: "pick up the ball that was second moved", target: orange_ball, expect: visible}
-  - {id: q3, instruction: "pick up the ball that was last moved", target: yellow_ball, expect: visible}
+  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: purple_mug.handle, expect: visible}
+  - {id: q2, instruction: "pick up the block that was moved second", target: white_block, expect: visible}
+  - {id: q3, instruction: "pick up the cup that was moved last", target: red_cup, expect: visible}

@@ -219,7 +219,7 @@ class Builder {
     } else {
       what = "the " + o->kind;
     }
-    const std::string when = e.action == "pick_and_place" ? std::string("that was ") + ordinal(order, n) + " moved"
+    const std::string when = e.action == "pick_and_place" ? std::string("that was moved ") + ordinal(order, n)
                                                            : "that was " + verb(e);
     Q q;
     q.id = "q" + std::to_string(queries_.size() + 1);
@@ -230,7 +230,8 @@ class Builder {
   }
 
   void visible() {
-    add_objects({r_.index(2) ? "mug" : "flower", r_.index(2) ? "cup" : "ball"}, 1);
+    const char* others[] = {"cup", "ball", "can", "block"};
+    add_objects({r_.index(2) ? "mug" : "flower", others[r_.index(4)]}, 1);
     const std::size_t want = 2 + seed_ % 2;
     const int n_events = static_cast<int>(want);
     std::vector<int> order;
@@ -240,7 +241,14 @@ class Builder {
       const Obj& o = objs_[order[i]];
       move_event(o, spot(o.radius, 0.36, 0.66, -0.16, 0.16));
     }
-    for (std::size_t i = 0; i < events_.size() && queries_.size() < want; ++i) query_about(i, true, i % 2 == 1);
+    // One query names a part (a handle or a stem) of a moved object that has parts.
+    bool part_done = false;
+    for (std::size_t i = 0; i < events_.size() && queries_.size() < want; ++i) {
+      bool has_parts = false;
+      for (const auto& o : objs_) has_parts |= o.name == events_[i].object && !o.parts().empty();
+      query_about(i, true, has_parts && !part_done);
+      part_done |= has_parts;
+    }
   }
 
   void wall(const std::string& name, double x, double y, double len, double h) {
@@ -263,9 +271,9 @@ class Builder {
     wall("wall_left", xw, 0.14, 0.24, h);
     wall("wall_right", xw + 0.03, -0.14, 0.24, h);
     const std::vector<std::string> kinds{"mug", "flower", "ball", "can", "block", "pear", "cup"};
-    const std::string a = kinds[r_.index(3)], b = kinds[3 + r_.index(4)];
+    const std::string a = kinds[r_.index(2)], b = kinds[2 + r_.index(5)];  // a has parts (handle, stem)
     int c = r_.index(8);
-    for (const auto& k : {a, a, b, b}) place(make_object(r_, k, kColours[c++ % 8], 0), 0.36, 0.5);
+    for (const auto& k : {a, a, b, b}) place(make_object(r_, k, kColours[c++ % 8], 0), 0.3, 0.54);
     // Targets: one of each pair, carried behind a wall; the other of the pair is moved in front.
     const Obj ta = obj(a, r_.index(2)), tb = obj(b, r_.index(2));
     const double gap = 0.07;
@@ -273,7 +281,7 @@ class Builder {
     move_event(ta, {xw + (side > 0 ? 0 : 0.03) + gap + 0.01, side * 0.14 + r_.uniform(-0.02, 0.02)});
     for (const auto& o : objs_)
       if (o.kind == a && o.name != ta.name) {
-        move_event(o, spot(o.radius, 0.36, 0.5));
+        move_event(o, spot(o.radius, 0.3, 0.54));
         break;
       }
     move_event(tb, {xw + (side > 0 ? 0.03 : 0) + gap, -side * 0.14 + r_.uniform(-0.02, 0.02)});

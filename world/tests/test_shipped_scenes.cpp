@@ -61,6 +61,11 @@ TEST_P(ShippedScene, PlaysToItsFinalStateWithTargetsAsItsSetSays) {
   const std::string set = path.parent_path().filename().string();
   auto scene = std::make_shared<const Scene>(load_scene(path));
   World world(*scene);
+  // Written positions are where things start: nothing overlaps and gets pushed while settling.
+  for (std::size_t i = 0; i < scene->bodies.size(); ++i) {
+    const double moved = (world.pose(static_cast<int>(i)).translation() - scene->bodies[i].pose.translation()).head<2>().norm();
+    EXPECT_LT(moved, 0.015) << scene->bodies[i].name << " moved while the scene settled";
+  }
   HistoryOptions ho;
   ho.render_video = false;  // the outcome and the initial view are what is checked here
   auto history = std::make_shared<const History>(world.play_history(ho));

@@ -1,4 +1,4 @@
-#include "localization.hpp"
+#include "metrics.hpp"
 
 #include <bcse/ground_truth.hpp>
 #include <bcse/testing.hpp>
@@ -22,7 +22,8 @@ class OneBox : public GroundTruth {
   int mask_id(const std::string&) const override { return 0; }
   std::optional<MaskImage> instance_mask(double) const override { return std::nullopt; }
   std::optional<MaskImage> part_mask(double) const override { return std::nullopt; }
-  std::string grasped() const override { return ""; }
+  std::string grasped() const override { return grasped_; }
+  std::string grasped_;
 };
 
 std::map<std::string, Value> at(double x, double y, bool valid = true) {
@@ -47,4 +48,22 @@ TEST(LocalizationMetric, MarginWidensTheBox) {
   auto h = bcse::testing::StageHarness::of<metric::Localization>({{"margin", "0.03"}});
   h.set_ground_truth(&gt);
   EXPECT_TRUE(h.run("check", at(0.54, 0.0)).at("inside").as<bool>());
+}
+
+TEST(GraspMetric, TheTargetOrItsRequestedPartMustBeLifted) {
+  EXPECT_TRUE(metric::GraspSuccess::matches("mug", "mug.handle"));
+  EXPECT_TRUE(metric::GraspSuccess::matches("mug.handle", "mug.handle"));
+  EXPECT_FALSE(metric::GraspSuccess::matches("mug.handle", "mug.body"));
+  EXPECT_FALSE(metric::GraspSuccess::matches("mug", "mugs"));
+  EXPECT_FALSE(metric::GraspSuccess::matches("mug", ""));
+  OneBox gt;
+  auto h = bcse::testing::StageHarness::of<metric::GraspSuccess>();
+  h.set_ground_truth(&gt);  // target "cup"
+  gt.grasped_ = "cup";
+  EXPECT_TRUE(h.run("check", {{"lifted", Value::make(true)}}).at("success").as<bool>());
+  EXPECT_FALSE(h.run("check", {{"lifted", Value::make(false)}}).at("success").as<bool>());
+  gt.grasped_ = "pear";
+  auto out = h.run("check", {{"lifted", Value::make(true)}});
+  EXPECT_FALSE(out.at("success").as<bool>());
+  EXPECT_EQ(out.at("grasped").as<std::string>(), "pear");
 }

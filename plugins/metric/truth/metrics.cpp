@@ -1,0 +1,65 @@
+#include "metrics.hpp"
+
+#include <bcse/ground_truth.hpp>
+
+#include <stdexcept>
+
+namespace bcse::metric {
+
+StageSpec Localization::spec() {
+  return {.type = "metric.localization",
+          .description = "whether the action point lies in the target's annotated 3D box",
+          .params = {param_double("margin", 0.0, 0.0, 0.2, "metres added to each side of the box")},
+          .ops = {{"check", "score one action point",
+                   {in_port("point", "Point3", "action point p* in the base frame"),
+                    in_port("valid", "bool", "whether a point was found at all"),
+                    out_port("inside", "bool", "valid and inside the box"),
+                    out_port("distance", "double", "distance from the box centre, metres (-1 when not valid)")}}}};
+}
+
+void Localization::configure(const Params& p, Context&) { margin_ = p.get_double("margin"); }
+
+void Localization::run(std::string_view, Io& io, Context& ctx) {
+  const GroundTruth* gt = ctx.ground_truth();
+  if (!gt) throw std::runtime_error("metric.localization needs the episode's ground truth (a simulated scene)");
+  OrientedBox3 box = gt->target_box();
+  box.extents.array() += 2 * margin_;
+  const Vec3& p = io.in<Vec3>("point");
+  const bool valid = io.in<bool>("valid");
+  io.out("inside", valid && box.contains(p));
+  io.out("distance", valid ? (p - box.center).norm() : -1.0);
+}
+
+StageSpec GraspSuccess::spec() {
+  return {.type = "metric.grasp",
+          .description = "whether the lifted object is the target (its requested part, for a part target)",
+          .params = {},
+          .ops = {{"check", "score the episode's grasp",
+                   {in_port("lifted", "bool", "the driver held and lifted something"),
+                    out_port("success", "bool", "the target was lifted"),
+                    out_port("grasped", "string", "what was lifted (\"object\" or \"object.part\"), empty if nothing")}}}};
+}
+
+bool GraspSuccess::matches(const std::string& target, const std::string& grasped) {
+  if (grasped.empty()) return false;
+  const auto obj = [](const std::string& s) { return s.substr(0, s.find('.')); };
+  if (obj(target) != obj(grasped)) return false;
+  return target.find('.') == std::string::npos || target == grasped;
+}
+
+void GraspSuccess::run(std::string_view, Io& io, Context& ctx) {
+  const GroundTruth* gt = ctx.ground_truth();
+  if (!gt) throw std::runtime_error("metric.grasp needs the episode's ground truth (a simulated scene)");
+  const std::string grasped = io.in<bool>("lifted") ? gt->grasped() : std::string();
+  io.out("success", matches(gt->target(), grasped));
+  io.out("grasped", grasped);
+}
+
+static void register_stages(Registrar& r) {
+  r.add<Localization>(Localization::spec());
+  r.add<GraspSuccess>(GraspSuccess::spec());
+}
+
+}  // namespace bcse::metric
+
+BCSE_PLUGIN("bcse_metric", "0.1.0", bcse::metric::register_stages)
