@@ -21,6 +21,8 @@ stages:
     plugin: std.lift
   localization:
     plugin: metric.localization
+  grasp_metric:
+    plugin: metric.grasp
   grasps:
     plugin: grasp.topdown
   fail:
@@ -51,18 +53,19 @@ program:
       - if: valid
         then:
           - call: grasps.propose
-          - call: robot.grasp           # lifted, reason
+          - call: robot.grasp           # lifted (something), reason
+          - call: grasp_metric.check    # success (the target), grasped
         else:
           - call: fail.get
-            out: {value: lifted}
+            out: {value: success}
           - call: no_point.get
             out: {value: reason}
     else:
       - call: fail.get
-        out: {value: lifted}
+        out: {value: success}
       - call: not_visible.get
         out: {value: reason}
 result:
-  success: lifted
+  success: success
   cause: reason
-  record: [target, cue, visible, point, valid, inside, distance, lifted, reason]
+  record: [target, cue, visible, point, valid, inside, distance, lifted, grasped, reason]

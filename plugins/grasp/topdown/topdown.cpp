@@ -1,5 +1,6 @@
 #include "topdown.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace bcse::grasp {
@@ -8,6 +9,8 @@ StageSpec TopDown::spec() {
   return {.type = "grasp.topdown",
           .description = "top-down parallel-jaw grasps at the action point, several closing directions",
           .params = {param_double("depth", 0.02, 0.0, 0.1, "grasp centre below the surface point p* (m)"),
+                     param_double("min_height", 0.03, 0.0, 0.3,
+                                  "lowest grasp centre above the table top, so the fingertips clear it (m)"),
                      param_double("width", 0.085, 0.01, 0.2, "opening before closing (m)"),
                      param_int("directions", 4, 1, 36, "closing directions spread over 180 degrees")},
           .ops = {{"propose", "grasps at the action point, in order of preference",
@@ -17,11 +20,12 @@ StageSpec TopDown::spec() {
 
 void TopDown::configure(const Params& p, Context&) {
   depth_ = p.get_double("depth");
+  min_height_ = p.get_double("min_height");
   width_ = p.get_double("width");
   steps_ = static_cast<int>(p.get_int("directions"));
 }
 
-GraspList TopDown::propose(const Vec3& p, double depth, double width, int steps) {
+GraspList TopDown::propose(const Vec3& p, double depth, double min_height, double width, int steps) {
   GraspList out;
   for (int k = 0; k < steps; ++k) {
     const double yaw = M_PI * k / steps;
@@ -29,6 +33,7 @@ GraspList TopDown::propose(const Vec3& p, double depth, double width, int steps)
     Grasp g;
     g.T_base_grasp.linear() << y.cross(z), y, z;
     g.T_base_grasp.translation() = p + depth * z;
+    g.T_base_grasp.translation().z() = std::max(g.T_base_grasp.translation().z(), min_height);
     g.width = width;
     g.score = 1.0 - static_cast<double>(k) / steps;
     out.push_back(g);
@@ -37,7 +42,7 @@ GraspList TopDown::propose(const Vec3& p, double depth, double width, int steps)
 }
 
 void TopDown::run(std::string_view, Io& io, Context&) {
-  io.out("grasps", propose(io.in<Vec3>("point"), depth_, width_, steps_));
+  io.out("grasps", propose(io.in<Vec3>("point"), depth_, min_height_, width_, steps_));
 }
 
 static void register_stages(Registrar& r) { r.add<TopDown>(TopDown::spec()); }

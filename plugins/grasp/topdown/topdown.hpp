@@ -11,11 +11,12 @@ class TopDown : public Stage {
   static StageSpec spec();
   void configure(const Params& params, Context& ctx) override;
   void run(std::string_view op, Io& io, Context& ctx) override;
-  /// Grasps at p (the surface point p*), `steps` closing directions over 180 degrees.
-  static GraspList propose(const Vec3& p, double depth, double width, int steps);
+  /// Grasps at p (the surface point p*), `steps` closing directions over 180
+  /// degrees; the grasp centre stays at least `min_height` above the table (z = 0).
+  static GraspList propose(const Vec3& p, double depth, double min_height, double width, int steps);
 
  private:
-  double depth_ = 0.02, width_ = 0.085;
+  double depth_ = 0.02, min_height_ = 0.03, width_ = 0.085;
   int steps_ = 4;
 };
 

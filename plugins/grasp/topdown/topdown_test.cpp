@@ -21,3 +21,9 @@ TEST(TopDownGrasp, ApproachesDownBelowThePointWithSpreadClosingAxes) {
   }
   EXPECT_GT(grasps[0].score, grasps[2].score);
 }
+
+TEST(TopDownGrasp, GraspCentreStaysAboveTheTable) {
+  auto h = bcse::testing::StageHarness::of<grasp::TopDown>({{"depth", "0.03"}, {"min_height", "0.035"}});
+  const auto grasps = h.run("propose", {{"point", Value::make(Vec3(0.3, 0.0, 0.02))}}).at("grasps").as<GraspList>();
+  for (const auto& g : grasps) EXPECT_DOUBLE_EQ(g.T_base_grasp.translation().z(), 0.035);
+}
