@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 using namespace bcse::world;
 
 namespace {
@@ -21,7 +23,9 @@ std::string slurp(const std::filesystem::path& p) {
 }
 
 void check(std::uint64_t seed, SceneKind kind) {
-  const auto dir = std::filesystem::temp_directory_path() / ("bcse_gen_" + std::to_string(seed) + to_string(kind));
+  // Per process: other builds' tests may run at the same time on this machine.
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("bcse_gen_" + std::to_string(seed) + to_string(kind) + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   const auto path = generate_scene(seed, kind, dir);
   auto scene = std::make_shared<const Scene>(load_scene(path));

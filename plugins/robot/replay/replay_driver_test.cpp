@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 using namespace bcse;
 using bcse::robot_replay::ReplayRobotDriver;
 namespace fs = std::filesystem;
@@ -17,7 +19,7 @@ namespace {
 
 // A three-frame recording in the 7-Scenes layout, written by the test.
 fs::path tiny_recording() {
-  const fs::path dir = fs::temp_directory_path() / "bcse_replay_test_rec";
+  const fs::path dir = fs::temp_directory_path() / ("bcse_replay_test_rec_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "camera-intrinsics.txt") << "500 0 16\n0 500 12\n0 0 1\n";
