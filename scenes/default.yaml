@@ -1,30 +1,31 @@
 # Built-in demo scene: a person moves a mug, slides the flower, puts the pear into the basket and
-# covers a ball with a cup.
+# covers a ball with a cup. Everything lies within reach of the arm (base at the origin): top-down
+# grasps with pre-grasp and lift reach about 0.5 m.
 name: default
 description: demo tabletop with a mug, a cup, a pear, a flower, a ball, a basket and a wall
 seed: 1
 fps: 15
 table:
   size: [0.7, 1.0, 0.04]
-  position: [0.55, 0.0]
+  position: [0.43, 0.0]
 camera:
   position: [0.12, 0.0, 0.52]
-  look_at: [0.56, 0.0, 0.0]
+  look_at: [0.44, 0.0, 0.0]
 lights:
   - {type: ambient, intensity: 0.35}
   - {type: directional, direction: [0.3, 0.4, -1.0], intensity: 0.6}
-  - {type: point, position: [0.3, -0.4, 1.2], intensity: 0.25}
+  - {type: point, position: [0.18, -0.4, 1.2], intensity: 0.25}
 occluders:
   - name: basket
     type: basket
     size: [0.16, 0.2, 0.1]
     thickness: 0.008
-    position: [0.72, 0.16]
+    position: [0.60, 0.16]
     material: {color: [150, 110, 60], color2: [110, 75, 40], texture: checker, scale: 0.015}
   - name: wall
     type: wall
     size: [0.02, 0.24, 0.16]
-    position: [0.66, -0.12]
+    position: [0.54, -0.12]
     material: {color: [210, 210, 200], color2: [160, 160, 150], texture: noise, scale: 0.03}
 objects:
   - name: red_mug
@@ -32,7 +33,7 @@ objects:
     radius: 0.04
     height: 0.09
     thickness: 0.006
-    position: [0.45, 0.14]
+    position: [0.33, 0.14]
     yaw: -90
     mass: 0.3
     friction: 0.8
@@ -42,33 +43,33 @@ objects:
     radius: 0.045
     height: 0.1
     thickness: 0.005
-    position: [0.4, -0.08]
+    position: [0.28, -0.08]
     mass: 0.2
     material: {color: [40, 70, 200], color2: [230, 230, 250], texture: stripes, scale: 0.02}
   - name: pear
     type: mesh
     file: meshes/pear.obj
-    position: [0.55, 0.07]
+    position: [0.43, 0.07]
     mass: 0.18
     material: {color: [190, 200, 60], color2: [120, 140, 30], texture: noise, scale: 0.01}
   - name: ball
     type: sphere
     radius: 0.028
-    position: [0.52, -0.22]
+    position: [0.40, -0.22]
     mass: 0.1
     material: {color: [240, 150, 30], color2: [120, 60, 10], texture: checker, scale: 0.012}
   - name: flower
     type: flower
     length: 0.2
     radius: 0.025
-    position: [0.58, -0.12]
+    position: [0.46, -0.12]
     yaw: 90
     mass: 0.05
     material: {color: [230, 80, 170], color2: [250, 220, 240], texture: dots, scale: 0.008}
 events:
-  - {action: pick_and_place, object: red_mug, to: [0.5, 0.24]}
+  - {action: pick_and_place, object: red_mug, to: [0.38, 0.24]}
   - {action: put_into, object: pear, other: basket}
-  - {action: move, object: flower, to: [0.44, 0.02], yaw: -90}
+  - {action: move, object: flower, to: [0.32, 0.02], yaw: -90}
   - {action: cover, object: blue_cup, other: ball}
 queries:
   - id: q_handle

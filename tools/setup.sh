@@ -7,4 +7,12 @@ bash "$root/tools/deps.sh"
 bash "$root/tools/build.sh" "$root/build"
 echo "== bcse run (main job)" >&2
 cd "$root"
-exec "$root/build/bin/bcse" run --out "$root/runs/main" "$@"
+# Exit 1 means the job ran and some episode failed (a result, recorded in
+# runs/main); only a usage or input error (2) fails the quick start.
+rc=0
+"$root/build/bin/bcse" run --out "$root/runs/main" "$@" || rc=$?
+if [[ $rc -eq 1 ]]; then
+  echo "(some episodes failed; their causes are above and in runs/main/run.json)" >&2
+  rc=0
+fi
+exit $rc

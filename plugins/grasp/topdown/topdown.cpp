@@ -8,10 +8,10 @@ namespace bcse::grasp {
 StageSpec TopDown::spec() {
   return {.type = "grasp.topdown",
           .description = "top-down parallel-jaw grasps at the action point, several closing directions",
-          .params = {param_double("depth", 0.02, 0.0, 0.1, "grasp centre below the surface point p* (m)"),
-                     param_double("min_height", 0.03, 0.0, 0.3,
+          .params = {param_double("depth", 0.03, 0.0, 0.1, "grasp centre below the surface point p* (m)"),
+                     param_double("min_height", 0.032, 0.0, 0.3,
                                   "lowest grasp centre above the table top, so the fingertips clear it (m)"),
-                     param_double("width", 0.085, 0.01, 0.2, "opening before closing (m)"),
+                     param_double("width", 0.1, 0.01, 0.2, "opening before closing (m)"),
                      param_int("directions", 4, 1, 36, "closing directions spread over 180 degrees")},
           .ops = {{"propose", "grasps at the action point, in order of preference",
                    {in_port("point", "Point3", "action point p* in the base frame"),

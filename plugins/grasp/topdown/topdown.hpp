@@ -16,7 +16,7 @@ class TopDown : public Stage {
   static GraspList propose(const Vec3& p, double depth, double min_height, double width, int steps);
 
  private:
-  double depth_ = 0.02, min_height_ = 0.03, width_ = 0.085;
+  double depth_ = 0.03, min_height_ = 0.032, width_ = 0.1;
   int steps_ = 4;
 };
 

@@ -17,7 +17,7 @@ TEST(TopDownGrasp, ApproachesDownBelowThePointWithSpreadClosingAxes) {
     EXPECT_TRUE(T.translation().isApprox(Vec3(0.4, -0.1, 0.09)));
     const double yaw = std::atan2(T.linear()(1, 1), T.linear()(0, 1));
     EXPECT_NEAR(yaw, M_PI * k / 3, 1e-12);
-    EXPECT_DOUBLE_EQ(grasps[k].width, 0.085);
+    EXPECT_DOUBLE_EQ(grasps[k].width, 0.1);
   }
   EXPECT_GT(grasps[0].score, grasps[2].score);
 }
