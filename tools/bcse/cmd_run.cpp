@@ -34,14 +34,7 @@ Command add_run_command(CLI::App& app, PluginOptions& plugins) {
   sub->add_flag("--json", o->json, "print results.json on stdout");
   return {sub, [&plugins, o]() {
             std::vector<Override> overrides;
-            for (const auto& s : o->sets) {
-              auto eq = s.find('=');
-              if (eq == std::string::npos) {
-                std::cerr << "error: --set " << s << ": expected stage.param=value\n";
-                return int(kInputError);
-              }
-              overrides.push_back({s.substr(0, eq), s.substr(eq + 1)});
-            }
+            if (!parse_overrides(o->sets, overrides)) return int(kInputError);
             const std::filesystem::path file = o->pipeline.empty() ? default_pipeline() : std::filesystem::path(o->pipeline);
             Registry reg;
             Pipeline p;

@@ -19,14 +19,7 @@ Command add_validate_command(CLI::App& app, PluginOptions& plugins) {
   sub->add_flag("--print", o->print, "print each resolved pipeline as YAML on stdout");
   return {sub, [&plugins, o]() {
             std::vector<Override> overrides;
-            for (const auto& s : o->sets) {
-              auto eq = s.find('=');
-              if (eq == std::string::npos) {
-                std::cerr << "error: --set " << s << ": expected stage.param=value\n";
-                return int(kInputError);
-              }
-              overrides.push_back({s.substr(0, eq), s.substr(eq + 1)});
-            }
+            if (!parse_overrides(o->sets, overrides)) return int(kInputError);
             Registry reg;
             bool plugins_ok = load_all(reg, plugins);
             bool all_ok = plugins_ok;

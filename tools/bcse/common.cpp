@@ -14,6 +14,20 @@ bool load_all(Registry& reg, const PluginOptions& opts, const std::vector<fs::pa
   return errors.empty();
 }
 
+bool parse_overrides(const std::vector<std::string>& sets, std::vector<Override>& out) {
+  bool ok = true;
+  for (const auto& s : sets) {
+    auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      std::cerr << "error: --set " << s << ": expected stage.param=value or loop.budget=N\n";
+      ok = false;
+      continue;
+    }
+    out.push_back({s.substr(0, eq), s.substr(eq + 1)});
+  }
+  return ok;
+}
+
 fs::path default_pipeline() {
   std::error_code ec;
   fs::path exe = fs::read_symlink("/proc/self/exe", ec).parent_path();

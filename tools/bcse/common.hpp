@@ -21,6 +21,9 @@ struct PluginOptions {
 /// (path and reason) to stderr. Returns false if any plugin failed.
 bool load_all(Registry& reg, const PluginOptions& opts, const std::vector<std::filesystem::path>& extra = {});
 
+/// `--set key=value` strings to overrides; prints the bad ones and returns false.
+bool parse_overrides(const std::vector<std::string>& sets, std::vector<Override>& out);
+
 /// The pipeline the main job runs when none is given.
 std::filesystem::path default_pipeline();
 
