@@ -99,12 +99,12 @@ TEST(Cli, RunWritesRecordsAndExitsOneWhenAnEpisodeFails) {
 }
 
 TEST(Cli, SameSeedSameResultsBytes) {
-  // The main job on the built-in scene, twice.
+  // The main job on the built-in scene (two episodes: a sanitizer build runs it too), twice.
   fs::path a = fs::temp_directory_path() / "bcse-cli-seed-a", b = fs::temp_directory_path() / "bcse-cli-seed-b";
   fs::remove_all(a);
   fs::remove_all(b);
-  EXPECT_NE(bcse("run --seed 11 --out " + a.string()).code, 2);
-  EXPECT_NE(bcse("run --seed 11 --out " + b.string()).code, 2);
+  EXPECT_NE(bcse("run --seed 11 --episodes 2 --out " + a.string()).code, 2);
+  EXPECT_NE(bcse("run --seed 11 --episodes 2 --out " + b.string()).code, 2);
   EXPECT_FALSE(slurp(a / "results.json").empty());
   EXPECT_EQ(slurp(a / "results.json"), slurp(b / "results.json"));
 }
