@@ -32,6 +32,8 @@ function(bcse_add_plugin name)
   set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${out}
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   if(TARGET bcse_core)
+    # Installed plugins find the project's libraries two folders up (lib/bcse/plugins -> lib).
+    set_target_properties(${name} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
     install(TARGETS ${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/bcse/plugins)
   endif()
   # A plugin that misses a symbol must fail to link, not fail at dlopen.

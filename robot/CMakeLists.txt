@@ -34,3 +34,6 @@ endif()
 if(BCSE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# Installed beside libbcse_core: the bcse CLI and the plugins that use it load it from there.
+install(TARGETS bcse_robot LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -46,3 +46,6 @@ add_executable(world_render tools/render_demo.cpp)
 target_link_libraries(world_render PRIVATE bcse_world)
 add_executable(world_generate tools/generate_demo.cpp)
 target_link_libraries(world_generate PRIVATE bcse_world)
+
+# Installed beside libbcse_core: the bcse CLI and the plugins that use it load it from there.
+install(TARGETS bcse_world LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
