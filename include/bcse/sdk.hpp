@@ -1,6 +1,7 @@
 // Everything a plugin author needs, in one include.
 #pragma once
 
+#include "bcse/collision_policy.hpp"
 #include "bcse/ground_truth.hpp"
 #include "bcse/params.hpp"
 #include "bcse/plugin.hpp"
@@ -14,3 +15,4 @@
 #include "bcse/stage.hpp"
 #include "bcse/types.hpp"
 #include "bcse/value.hpp"
+#include "bcse/voxel_grid.hpp"

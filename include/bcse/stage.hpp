@@ -48,6 +48,11 @@ struct StageSpec {
   std::string description{};
   std::vector<ParamSpec> params{};
   std::vector<OpSpec> ops{};  ///< filled from the role for role stages
+  /// Features of what this stage's outputs carry, e.g. "signed_distance" for a map.
+  std::vector<std::string> provides{};
+  /// Features its inputs need, as "port:feature", e.g. "map:signed_distance"; the
+  /// validator traces each bound input to the stage that wrote it.
+  std::vector<std::string> requires_features{};
 };
 
 /// One episode: a scene (or recording) and one query on it.
