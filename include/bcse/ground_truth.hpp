@@ -26,6 +26,11 @@ class BCSE_API GroundTruth {
   /// identified by its stamp; nullopt if that frame is not known.
   virtual std::optional<MaskImage> instance_mask(double stamp) const = 0;
   virtual std::optional<MaskImage> part_mask(double stamp) const = 0;
+  /// The target's box (base frame) at a history frame given by its stamp, as the
+  /// person moved it; nullopt for stamps not in the history.
+  virtual std::optional<OrientedBox3> target_box_at(double stamp) const = 0;
+  /// Pose (base frame) of the body with this instance id at a history stamp.
+  virtual std::optional<Pose> instance_pose(int instance_id, double stamp) const = 0;
   /// What the last grasp lifted ("object", "object.part" or empty).
   virtual std::string grasped() const = 0;
 };

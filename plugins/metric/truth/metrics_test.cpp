@@ -22,6 +22,8 @@ class OneBox : public GroundTruth {
   int mask_id(const std::string&) const override { return 0; }
   std::optional<MaskImage> instance_mask(double) const override { return std::nullopt; }
   std::optional<MaskImage> part_mask(double) const override { return std::nullopt; }
+  std::optional<bcse::OrientedBox3> target_box_at(double) const override { return std::nullopt; }
+  std::optional<bcse::Pose> instance_pose(int, double) const override { return std::nullopt; }
   std::string grasped() const override { return grasped_; }
   std::string grasped_;
 };

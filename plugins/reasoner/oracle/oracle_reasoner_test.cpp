@@ -27,6 +27,8 @@ class BoxTruth : public GroundTruth {
   int mask_id(const std::string& n) const override { return n == "cup" ? 3 : n == "cup.handle" ? 7 : 0; }
   std::optional<MaskImage> instance_mask(double t) const override { return mask(t, inst_); }
   std::optional<MaskImage> part_mask(double t) const override { return mask(t, part_); }
+  std::optional<bcse::OrientedBox3> target_box_at(double) const override { return std::nullopt; }
+  std::optional<bcse::Pose> instance_pose(int, double) const override { return std::nullopt; }
   std::string grasped() const override { return ""; }
   std::string target_ = "cup";
 

@@ -44,6 +44,21 @@ std::optional<MaskImage> SimGroundTruth::part_mask(double stamp) const {
   return it->second.second;
 }
 
+std::optional<OrientedBox3> SimGroundTruth::target_box_at(double stamp) const {
+  const auto f = history_frame(stamp);
+  if (!f) return std::nullopt;
+  const auto t = truth_.target(query_);
+  const int b = t.instance_id - 1;
+  const int p = t.part.empty() ? -1 : scene_->bodies.at(b).part_index(t.part);
+  return world::part_box(scene_->bodies.at(b), p, truth_.pose(t.object, *f));
+}
+
+std::optional<Pose> SimGroundTruth::instance_pose(int instance_id, double stamp) const {
+  const auto f = history_frame(stamp);
+  if (!f || instance_id < 1 || instance_id > int(scene_->bodies.size())) return std::nullopt;
+  return truth_.pose(scene_->bodies[instance_id - 1].name, *f);
+}
+
 void SimGroundTruth::add_observation(double stamp, MaskImage instance, MaskImage part) {
   observations_[stamp] = {std::move(instance), std::move(part)};
 }

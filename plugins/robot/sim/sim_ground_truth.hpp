@@ -22,6 +22,8 @@ class SimGroundTruth final : public GroundTruth {
   int mask_id(const std::string& object_or_part) const override;
   std::optional<MaskImage> instance_mask(double stamp) const override;
   std::optional<MaskImage> part_mask(double stamp) const override;
+  std::optional<OrientedBox3> target_box_at(double stamp) const override;
+  std::optional<Pose> instance_pose(int instance_id, double stamp) const override;
   std::string grasped() const override { return grasped_; }
 
   /// Masks of an observation the driver rendered after the history.
