@@ -78,16 +78,21 @@ void Tracker::run(std::string_view op, Io& io, Context& ctx) {
 // ---- mapping
 std::vector<OpSpec> MappingBackend::role_ops() {
   return {{"create", "a new map from a first frame",
-           {in_port("frame", "RgbdFrame", "first frame"), out_port("map", "Map", "the map M_0")}},
-          {"integrate", "integrate a frame into the map (in place)",
-           {in_port("map", "Map", "the map"), in_port("frame", "RgbdFrame", "frame to integrate")}}};
+           {in_port("frame", "RgbdFrame", "first frame"),
+            in_port("exclude", "MaskImage", "pixels to drop where nonzero (the robot's own links)", true),
+            out_port("map", "Map", "the map M_0")}},
+          {"integrate", "integrate a frame into the map (in place) if it is a new keyframe",
+           {in_port("map", "Map", "the map"), in_port("frame", "RgbdFrame", "frame to integrate"),
+            in_port("exclude", "MaskImage", "pixels to drop where nonzero (the robot's own links)", true),
+            out_port("keyframe", "bool", "whether the frame was taken as a keyframe and integrated")}}};
 }
 void MappingBackend::run(std::string_view op, Io& io, Context& ctx) {
   if (op == "create") {
-    io.output("map", Value::share<Map>(create(io.in<RgbdFrame>("frame"), ctx)));
+    io.output("map", Value::share<Map>(create(io.in<RgbdFrame>("frame"), io.in_opt<MaskImage>("exclude"), ctx)));
   } else if (op == "integrate") {
-    integrate(io.input("map") ? io.input("map")->mut<Map>() : throw std::logic_error("no map"),
-              io.in<RgbdFrame>("frame"), ctx);
+    const bool taken = integrate(io.input("map") ? io.input("map")->mut<Map>() : throw std::logic_error("no map"),
+                                 io.in<RgbdFrame>("frame"), io.in_opt<MaskImage>("exclude"), ctx);
+    io.out("keyframe", taken);
   } else {
     unknown_op(role, op);
   }

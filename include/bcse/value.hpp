@@ -82,6 +82,7 @@ BCSE_VALUE_TYPE(bcse::Pose, "Pose");
 BCSE_VALUE_TYPE(bcse::Vec3, "Point3");
 BCSE_VALUE_TYPE(bcse::RgbdFrame, "RgbdFrame");
 BCSE_VALUE_TYPE(bcse::Video, "Video");
+BCSE_VALUE_TYPE(bcse::MaskImage, "MaskImage");
 BCSE_VALUE_TYPE(bcse::Pixel, "Pixel");
 BCSE_VALUE_TYPE(bcse::Box2D, "Box2D");
 BCSE_VALUE_TYPE(bcse::OrientedBox3, "OrientedBox3");

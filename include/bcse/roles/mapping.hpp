@@ -47,8 +47,11 @@ class BCSE_API MappingBackend : public Stage {
   static constexpr const char* role = "mapping";
   static std::vector<OpSpec> role_ops();
 
-  virtual std::shared_ptr<Map> create(const RgbdFrame& frame, Context& ctx) = 0;
-  virtual void integrate(Map& map, const RgbdFrame& frame, Context& ctx) = 0;
+  /// A new map from a first frame. `exclude` (may be null): pixels to drop where
+  /// nonzero, e.g. the robot's own links seen by a wrist camera.
+  virtual std::shared_ptr<Map> create(const RgbdFrame& frame, const MaskImage* exclude, Context& ctx) = 0;
+  /// Integrates the frame if the keyframe policy takes it; returns whether it did.
+  virtual bool integrate(Map& map, const RgbdFrame& frame, const MaskImage* exclude, Context& ctx) = 0;
 
   void run(std::string_view op, Io& io, Context& ctx) final;
 };

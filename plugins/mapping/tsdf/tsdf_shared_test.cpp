@@ -1,0 +1,80 @@
+// mapping.tsdf on the 50 real Kinect frames of ../shared/data/rgbd-7scenes-50
+// at 6 mm: the surface against Open3D's, and ray-cast depth against the sensor.
+#include "../common/nearest.hpp"
+#include "../common/ply.hpp"
+#include "../common/seven_scenes.hpp"
+#include "tsdf_map.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+using namespace bcse;
+using namespace bcse::mapping;
+
+namespace {
+const std::filesystem::path kData = std::filesystem::path(BCSE_SHARED_DIR) / "data/rgbd-7scenes-50";
+// The region of the reference surface (its .json bounds), in the world frame of pose.txt.
+const std::vector<double> kBounds{-2.65, -1.65, 1.23, 0.2, 0.52, 3.68};
+
+struct Fused {
+  std::vector<RgbdFrame> frames;
+  std::unique_ptr<TsdfMap> map;
+};
+const Fused& fused() {
+  static const Fused f = [] {
+    Fused out;
+    out.frames = load_seven_scenes(kData);
+    TsdfConfig c;
+    c.lattice = lattice_over(kBounds, 0.006);
+    c.truncation = 0.03;  // 5 voxels, as the reference
+    c.max_weight = 1e6;
+    c.surface_min_weight = 3.0;  // the reference's extract_point_cloud weight_threshold
+    c.keyframes = {0.0, 0.0};    // every frame, as the reference
+    out.map = std::make_unique<TsdfMap>(c);
+    for (const auto& fr : out.frames) out.map->integrate(fr, nullptr);
+    return out;
+  }();
+  return f;
+}
+}  // namespace
+
+TEST(TsdfShared, SurfaceOfFiftyRealFramesMatchesOpen3dWithinOneVoxel) {
+  ASSERT_TRUE(std::filesystem::exists(kData)) << kData << " is missing";
+  const auto& f = fused();
+  const OrientedBox3 box = f.map->bounds();
+  std::vector<Vec3> ours = f.map->surface().points, ref;
+  for (const auto& p : read_ply(kData / "reference/open3d_vbg_6mm_surface.ply").points)
+    if (box.contains(p)) ref.push_back(p);
+  ours.erase(std::remove_if(ours.begin(), ours.end(), [&](const Vec3& p) { return !box.contains(p); }), ours.end());
+  ASSERT_GT(ref.size(), 300000u);
+  ASSERT_GT(ours.size(), 0.8 * ref.size());
+  const PointHash h_ref(ref, 0.012), h_ours(ours, 0.012);
+  const double acc = mean_nearest(ours, h_ref), comp = mean_nearest(ref, h_ours);
+  const double chamfer = 0.5 * (acc + comp);
+  std::printf("ours %zu points, reference %zu; accuracy %.2f mm, completeness %.2f mm, Chamfer %.2f mm\n",
+              ours.size(), ref.size(), 1e3 * acc, 1e3 * comp, 1e3 * chamfer);
+  EXPECT_LT(chamfer, 0.006);
+}
+
+TEST(TsdfShared, RayCastDepthMatchesTheSensorWithinOneCentimetre) {
+  ASSERT_TRUE(std::filesystem::exists(kData)) << kData << " is missing";
+  const auto& f = fused();
+  for (std::size_t idx : {0u, 25u, 49u}) {
+    const RgbdFrame& fr = f.frames[idx];
+    const DepthImage d = f.map->render_depth(fr.intrinsics, fr.T_base_camera);
+    std::vector<double> err;
+    std::size_t valid = 0;
+    for (std::size_t i = 0; i < d.data.size(); ++i) {
+      if (fr.depth.data[i] <= 0) continue;
+      ++valid;
+      if (d.data[i] > 0) err.push_back(std::abs(double(d.data[i]) - fr.depth.data[i]));
+    }
+    ASSERT_GT(err.size(), valid * 8 / 10) << "frame " << idx << ": too few pixels hit";
+    std::nth_element(err.begin(), err.begin() + err.size() / 2, err.end());
+    const double median = err[err.size() / 2];
+    std::printf("frame %zu: %zu of %zu valid pixels hit, median error %.2f mm\n", idx, err.size(), valid, 1e3 * median);
+    EXPECT_LT(median, 0.01) << "frame " << idx;
+  }
+}

@@ -1,0 +1,323 @@
+#include "tsdf_volume.hpp"
+
+#include "../common/dda.hpp"
+#include "tsdf_kernel.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace bcse::mapping {
+namespace {
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+// Narrows [lo, hi] to the x where c0 + c1 x >= 0.
+void keep_nonneg(double c0, double c1, double& lo, double& hi) {
+  if (c1 > 0) {
+    lo = std::max(lo, -c0 / c1);
+  } else if (c1 < 0) {
+    hi = std::min(hi, -c0 / c1);
+  } else if (c0 < 0) {
+    hi = -1;
+    lo = 1;
+  }
+}
+}  // namespace
+
+TsdfVolume::TsdfVolume(const VoxelLattice& lattice, double truncation, double max_weight)
+    : lat_(lattice),
+      trunc_(static_cast<float>(truncation)),
+      max_weight_(static_cast<float>(max_weight)),
+      band_(static_cast<float>(lattice.voxel)) {
+  if (lat_.nx <= 0 || lat_.ny <= 0 || lat_.nz <= 0) throw std::invalid_argument("TSDF volume has no voxels");
+  if (!(truncation > lattice.voxel))
+    throw std::invalid_argument("TSDF truncation " + std::to_string(truncation) + " m must exceed the voxel size " +
+                                std::to_string(lattice.voxel) + " m, or no cell could ever be free");
+  if (!(max_weight >= 1)) throw std::invalid_argument("TSDF max_weight must be at least 1");
+  const std::size_t n = lat_.size();
+  sdf_.assign(n, 0.0f);
+  weight_.assign(n, 0.0f);
+  state_.assign(n, static_cast<std::uint8_t>(Cell::Unknown));
+  bn_[0] = (lat_.nx + kBrick - 1) / kBrick;
+  bn_[1] = (lat_.ny + kBrick - 1) / kBrick;
+  bn_[2] = (lat_.nz + kBrick - 1) / kBrick;
+  brick_.assign(static_cast<std::size_t>(bn_[0]) * bn_[1] * bn_[2], kHasUnknown);
+}
+
+void TsdfVolume::integrate(const DepthImage& depth, const CameraIntrinsics& k, const Pose& T_base_camera,
+                           const MaskImage* exclude) {
+  if (depth.width != k.width || depth.height != k.height || depth.channels != 1 || depth.empty())
+    throw std::invalid_argument("depth image is " + std::to_string(depth.width) + "x" + std::to_string(depth.height) +
+                                "x" + std::to_string(depth.channels) + " but the intrinsics say " +
+                                std::to_string(k.width) + "x" + std::to_string(k.height) + "x1");
+  if (exclude && (exclude->width != depth.width || exclude->height != depth.height || exclude->channels != 1))
+    throw std::invalid_argument("exclude mask is " + std::to_string(exclude->width) + "x" +
+                                std::to_string(exclude->height) + ", the depth image " + std::to_string(depth.width) +
+                                "x" + std::to_string(depth.height));
+  // Depth with every dropped pixel set to 0, and its largest valid value.
+  std::vector<float> d(depth.data.size());
+  float dmax = 0;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const float z = depth.data[i];
+    const bool ok = z >= k.min_depth && z <= k.max_depth && std::isfinite(z) && z > 0 && !(exclude && exclude->data[i]);
+    d[i] = ok ? z : 0.0f;
+    dmax = ok ? std::max(dmax, z) : dmax;
+  }
+  if (dmax == 0) return;
+
+  const Pose T_cb = T_base_camera.inverse();
+  const Eigen::Matrix3d R = T_cb.linear();
+  const Vec3 bx = R * Vec3(lat_.voxel, 0, 0);
+  RowArgs base{};
+  base.bx = float(bx.x()), base.by = float(bx.y()), base.bz = float(bx.z());
+  base.fx = float(k.fx), base.fy = float(k.fy), base.cx = float(k.cx), base.cy = float(k.cy);
+  base.width = k.width, base.height = k.height;
+  base.depth = d.data();
+  base.trunc = trunc_, base.max_weight = max_weight_, base.band = band_;
+  const double zmin = 1e-3, zmax = dmax + trunc_;
+  const double W = k.width, H = k.height;
+
+  const int rows = lat_.ny * lat_.nz;
+  tbb::parallel_for(tbb::blocked_range<int>(0, rows, 8), [&](const tbb::blocked_range<int>& r) {
+    for (int row = r.begin(); row != r.end(); ++row) {
+      const int y = row % lat_.ny, z = row / lat_.ny;
+      const Vec3 a = T_cb * lat_.center(0, y, z);
+      // Every frustum constraint is linear in x along the row: solve for the span.
+      double lo = 0, hi = lat_.nx - 1;
+      keep_nonneg(a.z() - zmin, bx.z(), lo, hi);
+      keep_nonneg(zmax - a.z(), -bx.z(), lo, hi);
+      keep_nonneg(k.fx * a.x() + (k.cx + 0.5) * a.z(), k.fx * bx.x() + (k.cx + 0.5) * bx.z(), lo, hi);
+      keep_nonneg((W - 0.5 - k.cx) * a.z() - k.fx * a.x(), (W - 0.5 - k.cx) * bx.z() - k.fx * bx.x(), lo, hi);
+      keep_nonneg(k.fy * a.y() + (k.cy + 0.5) * a.z(), k.fy * bx.y() + (k.cy + 0.5) * bx.z(), lo, hi);
+      keep_nonneg((H - 0.5 - k.cy) * a.z() - k.fy * a.y(), (H - 0.5 - k.cy) * bx.z() - k.fy * bx.y(), lo, hi);
+      const int x0 = static_cast<int>(std::ceil(lo)), x1 = static_cast<int>(std::floor(hi));
+      if (x0 > x1) continue;
+      RowArgs args = base;
+      args.ax = float(a.x()), args.ay = float(a.y()), args.az = float(a.z());
+      const std::size_t off = static_cast<std::size_t>(lat_.index(0, y, z));
+      integrate_row(args, x0, x1, sdf_.data() + off, weight_.data() + off, state_.data() + off);
+    }
+  });
+  summarise_bricks();
+}
+
+void TsdfVolume::summarise_bricks() {
+  const int nbz = bn_[2], nby = bn_[1], nbx = bn_[0];
+  tbb::parallel_for(tbb::blocked_range<int>(0, nbz * nby), [&](const tbb::blocked_range<int>& r) {
+    for (int bzy = r.begin(); bzy != r.end(); ++bzy) {
+      const int by = bzy % nby, bz = bzy / nby;
+      for (int bxi = 0; bxi < nbx; ++bxi) {
+        std::uint8_t bits = 0;
+        const int x0 = bxi * kBrick, x1 = std::min(lat_.nx, x0 + kBrick);
+        for (int z = bz * kBrick; z < std::min(lat_.nz, (bz + 1) * kBrick); ++z)
+          for (int y = by * kBrick; y < std::min(lat_.ny, (by + 1) * kBrick); ++y) {
+            const std::size_t off = static_cast<std::size_t>(lat_.index(0, y, z));
+            for (int x = x0; x < x1; ++x) {
+              const std::uint8_t s = state_[off + x];
+              bits |= static_cast<std::uint8_t>(1u << s);
+              bits |= (s == 0 && weight_[off + x] > 0 && sdf_[off + x] < -band_) ? kHasNegative : 0;
+            }
+          }
+        brick_[(static_cast<std::size_t>(bz) * nby + by) * nbx + bxi] = bits;
+      }
+    }
+  });
+}
+
+std::optional<double> TsdfVolume::sdf_at(const Vec3& p) const {
+  const auto i = lat_.locate(p);
+  if (!i || weight_[*i] <= 0) return std::nullopt;
+  const Vec3 g = (p - lat_.origin) / lat_.voxel - Vec3::Constant(0.5);
+  const int x0 = int(std::floor(g.x())), y0 = int(std::floor(g.y())), z0 = int(std::floor(g.z()));
+  if (x0 < 0 || y0 < 0 || z0 < 0 || x0 + 1 >= lat_.nx || y0 + 1 >= lat_.ny || z0 + 1 >= lat_.nz) return sdf_[*i];
+  const double fx = g.x() - x0, fy = g.y() - y0, fz = g.z() - z0;
+  double acc = 0;
+  for (int c = 0; c < 8; ++c) {
+    const int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
+    const auto j = static_cast<std::size_t>(lat_.index(x0 + dx, y0 + dy, z0 + dz));
+    if (weight_[j] <= 0) return sdf_[*i];
+    acc += (dx ? fx : 1 - fx) * (dy ? fy : 1 - fy) * (dz ? fz : 1 - fz) * sdf_[j];
+  }
+  return acc;
+}
+
+Map::Ray TsdfVolume::cast(const Vec3& o, const Vec3& dir, double max_range) const {
+  Map::Ray out;
+  const double s = lat_.voxel, bs = s * kBrick;
+  const int n[3] = {lat_.nx, lat_.ny, lat_.nz};
+  traverse(o, dir, lat_.origin, bs, bn_, 0.0, max_range, [&](int bx, int by, int bz, double tb0, double tb1) {
+    const std::uint8_t bits = brick_[(static_cast<std::size_t>(bz) * bn_[1] + by) * bn_[0] + bx];
+    const std::uint8_t states = bits & (kHasUnknown | kHasFree | kHasOccupied);
+    if (states == kHasFree) return true;
+    if (states == kHasUnknown) {
+      out.unknown_length += tb1 - tb0;
+      return true;
+    }
+    const int base[3] = {bx * kBrick, by * kBrick, bz * kBrick};
+    const int m[3] = {std::min(kBrick, n[0] - base[0]), std::min(kBrick, n[1] - base[1]), std::min(kBrick, n[2] - base[2])};
+    const Vec3 sub = lat_.origin + s * Vec3(base[0], base[1], base[2]);
+    return traverse(o, dir, sub, s, m, tb0, tb1, [&](int x, int y, int z, double t0, double t1) {
+      const auto st = static_cast<Cell>(state_[static_cast<std::size_t>(lat_.index(base[0] + x, base[1] + y, base[2] + z))]);
+      if (st == Cell::Occupied) {
+        out.hit = t0;
+        return false;
+      }
+      if (st == Cell::Unknown) out.unknown_length += t1 - t0;
+      return true;
+    });
+  });
+  return out;
+}
+
+std::optional<double> TsdfVolume::surface_distance(const Vec3& o, const Vec3& dir, double max_range) const {
+  const double s = lat_.voxel, bs = s * kBrick;
+  const int n[3] = {lat_.nx, lat_.ny, lat_.nz};
+  // The last voxel seen: observed or not, its sdf and the midpoint of its segment.
+  bool prev_seen = false;
+  float prev_sdf = 0;
+  double prev_t = 0;
+  std::optional<double> hit;
+  traverse(o, dir, lat_.origin, bs, bn_, 0.0, max_range, [&](int bx, int by, int bz, double tb0, double tb1) {
+    const std::uint8_t bits = brick_[(static_cast<std::size_t>(bz) * bn_[1] + by) * bn_[0] + bx];
+    if (!(bits & (kHasOccupied | kHasNegative))) {
+      // No surface inside: remember the voxel the ray leaves the brick through.
+      const auto j = lat_.locate(o + dir * std::max(tb0, tb1 - 1e-6 * s));
+      prev_seen = j && weight_[*j] > 0;
+      prev_sdf = prev_seen ? sdf_[*j] : 0.0f;
+      prev_t = std::max(tb0, tb1 - 0.5 * s);
+      return true;
+    }
+    const int base[3] = {bx * kBrick, by * kBrick, bz * kBrick};
+    const int m[3] = {std::min(kBrick, n[0] - base[0]), std::min(kBrick, n[1] - base[1]), std::min(kBrick, n[2] - base[2])};
+    const Vec3 sub = lat_.origin + s * Vec3(base[0], base[1], base[2]);
+    return traverse(o, dir, sub, s, m, tb0, tb1, [&](int x, int y, int z, double t0, double t1) {
+      const auto j = static_cast<std::size_t>(lat_.index(base[0] + x, base[1] + y, base[2] + z));
+      const double tm = 0.5 * (t0 + t1);
+      if (weight_[j] > 0) {
+        const float sd = sdf_[j];
+        if (prev_seen && prev_sdf > 0) {
+          if (sd > 0) {
+            prev_sdf = sd;
+            prev_t = tm;
+            return true;
+          }
+          // Bracketed: one secant step on the interpolated field.
+          const double fa = sdf_at(o + dir * prev_t).value_or(prev_sdf);
+          const double fb = sdf_at(o + dir * tm).value_or(sd);
+          const double f = (fa > 0 && fb <= 0 && fa - fb > 0) ? fa / (fa - fb) : prev_sdf / double(prev_sdf - sd);
+          hit = prev_t + f * (tm - prev_t);
+          return false;
+        }
+        if (sd >= -band_ && sd <= band_) {  // an occupied cell not reached from the positive side
+          hit = t0;
+          return false;
+        }
+        prev_seen = true;
+        prev_sdf = sd;
+      } else {
+        prev_seen = false;
+      }
+      prev_t = tm;
+      return true;
+    });
+  });
+  return hit;
+}
+
+DepthImage TsdfVolume::render_depth(const CameraIntrinsics& k, const Pose& T) const {
+  DepthImage out(k.width, k.height, 1, 0.0f);
+  const Eigen::Matrix3d R = T.linear();
+  const Vec3 o = T.translation();
+  tbb::parallel_for(tbb::blocked_range<int>(0, k.height, 4), [&](const tbb::blocked_range<int>& r) {
+    for (int v = r.begin(); v != r.end(); ++v)
+      for (int u = 0; u < k.width; ++u) {
+        Vec3 dc((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
+        dc.normalize();
+        const auto t = surface_distance(o, R * dc, k.max_depth / dc.z());
+        if (t) out.at(u, v) = static_cast<float>(*t * dc.z());
+      }
+  });
+  return out;
+}
+
+SurfaceCloud TsdfVolume::surface(double min_weight) const {
+  const float wmin = static_cast<float>(std::max(min_weight, 1e-6));
+  const int nx = lat_.nx, ny = lat_.ny, nz = lat_.nz;
+  const std::int64_t sx = 1, sy = nx, sz = static_cast<std::int64_t>(nx) * ny;
+  // Central (or one-sided) differences over observed neighbours.
+  auto grad = [&](int x, int y, int z) {
+    Vec3 g;
+    const int c[3] = {x, y, z}, lim[3] = {nx, ny, nz};
+    const std::int64_t st[3] = {sx, sy, sz};
+    const std::int64_t i = lat_.index(x, y, z);
+    for (int a = 0; a < 3; ++a) {
+      const bool lo = c[a] > 0 && weight_[i - st[a]] > 0, hi = c[a] + 1 < lim[a] && weight_[i + st[a]] > 0;
+      const double f_lo = lo ? sdf_[i - st[a]] : sdf_[i], f_hi = hi ? sdf_[i + st[a]] : sdf_[i];
+      const int span = int(lo) + int(hi);
+      g[a] = span ? (f_hi - f_lo) / (span * lat_.voxel) : 0.0;
+    }
+    return g;
+  };
+  std::vector<SurfaceCloud> parts(static_cast<std::size_t>(nz));
+  tbb::parallel_for(0, nz, [&](int z) {
+    SurfaceCloud& part = parts[static_cast<std::size_t>(z)];
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) {
+        const std::int64_t i = lat_.index(x, y, z);
+        if (weight_[i] < wmin) continue;
+        const float f0 = sdf_[i];
+        const int c[3] = {x, y, z}, lim[3] = {nx, ny, nz};
+        const std::int64_t st[3] = {sx, sy, sz};
+        for (int a = 0; a < 3; ++a) {
+          if (c[a] + 1 >= lim[a]) continue;
+          const std::int64_t j = i + st[a];
+          if (weight_[j] < wmin) continue;
+          const float f1 = sdf_[j];
+          if (!(f0 * f1 < 0)) continue;
+          const double f = f0 / double(f0 - f1);
+          Vec3 p = lat_.center(x, y, z);
+          p[a] += f * lat_.voxel;
+          int cn[3] = {x, y, z};
+          cn[a] += 1;
+          Vec3 g = (1 - f) * grad(x, y, z) + f * grad(cn[0], cn[1], cn[2]);
+          const double len = g.norm();
+          part.points.push_back(p);
+          part.normals.push_back(len > 0 ? Vec3(g / len) : Vec3::Zero());
+        }
+      }
+  });
+  SurfaceCloud out;
+  std::size_t total = 0;
+  for (const auto& p : parts) total += p.points.size();
+  out.points.reserve(total);
+  out.normals.reserve(total);
+  for (auto& p : parts) {
+    out.points.insert(out.points.end(), p.points.begin(), p.points.end());
+    out.normals.insert(out.normals.end(), p.normals.begin(), p.normals.end());
+  }
+  return out;
+}
+
+VoxelGrid TsdfVolume::grid() const {
+  VoxelGrid g;
+  g.lattice = lat_;
+  g.cells.resize(state_.size());
+  g.sdf.resize(state_.size());
+  for (std::size_t i = 0; i < state_.size(); ++i) {
+    g.cells[i] = static_cast<Cell>(state_[i]);
+    g.sdf[i] = weight_[i] > 0 ? sdf_[i] : kNaN;
+  }
+  return g;
+}
+
+std::array<std::size_t, 3> TsdfVolume::count_states() const {
+  std::array<std::size_t, 3> c{0, 0, 0};
+  for (const std::uint8_t s : state_) ++c[s];
+  return c;
+}
+
+}  // namespace bcse::mapping

@@ -1,0 +1,65 @@
+// A dense truncated signed distance volume with weights over an axis-aligned
+// box in the base frame. Structure of arrays (sdf, weight, cell state in three
+// flat arrays, x fastest) so integration runs down contiguous rows with SIMD;
+// 8^3 bricks summarise which states they hold so casts skip uniform space.
+#pragma once
+
+#include <bcse/roles/mapping.hpp>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace bcse::mapping {
+
+class TsdfVolume {
+ public:
+  static constexpr int kBrick = 8;  ///< brick edge in voxels
+
+  /// `truncation` must exceed the voxel edge (else nothing can be free).
+  TsdfVolume(const VoxelLattice& lattice, double truncation, double max_weight);
+
+  /// Fuses one depth image taken from T_base_camera. Pixels with depth 0, outside
+  /// [k.min_depth, k.max_depth], or nonzero in `exclude` (may be null) are dropped.
+  void integrate(const DepthImage& depth, const CameraIntrinsics& k, const Pose& T_base_camera,
+                 const MaskImage* exclude);
+
+  const VoxelLattice& lattice() const { return lat_; }
+  double truncation() const { return trunc_; }
+  Cell state(std::int64_t i) const { return static_cast<Cell>(state_[static_cast<std::size_t>(i)]); }
+  float sdf(std::int64_t i) const { return sdf_[static_cast<std::size_t>(i)]; }
+  float weight(std::int64_t i) const { return weight_[static_cast<std::size_t>(i)]; }
+  /// Signed distance at p: trilinear where the 8 neighbours are observed, else
+  /// the voxel's own value; nullopt where unobserved or outside.
+  std::optional<double> sdf_at(const Vec3& p) const;
+
+  /// First occupied cell along the ray and the length through unknown cells before it.
+  Map::Ray cast(const Vec3& origin, const Vec3& direction, double max_range) const;
+  /// Distance along the unit ray to the first surface: a + to - zero crossing
+  /// between observed voxels (interpolated), or else the entry into the first
+  /// occupied cell (seen from unknown or negative space); nullopt when nothing is hit.
+  std::optional<double> surface_distance(const Vec3& origin, const Vec3& direction, double max_range) const;
+  DepthImage render_depth(const CameraIntrinsics& k, const Pose& T_base_camera) const;
+  /// Zero crossings between axis neighbours both weighing at least `min_weight`,
+  /// normals from the sdf gradient.
+  SurfaceCloud surface(double min_weight) const;
+  VoxelGrid grid() const;
+  /// Cells per state: [unknown, free, occupied].
+  std::array<std::size_t, 3> count_states() const;
+
+ private:
+  enum BrickBits : std::uint8_t { kHasUnknown = 1, kHasFree = 2, kHasOccupied = 4, kHasNegative = 8 };
+  void summarise_bricks();
+  std::int64_t brick_of(int x, int y, int z) const {
+    return (static_cast<std::int64_t>(z / kBrick) * bn_[1] + y / kBrick) * bn_[0] + x / kBrick;
+  }
+
+  VoxelLattice lat_;
+  float trunc_, max_weight_, band_;
+  std::vector<float> sdf_, weight_;
+  std::vector<std::uint8_t> state_;
+  int bn_[3] = {0, 0, 0};
+  std::vector<std::uint8_t> brick_;
+};
+
+}  // namespace bcse::mapping
