@@ -9,8 +9,11 @@ add_library(bcse_core SHARED
   src/diagnostics.cpp
   src/registry.cpp
   src/loader.cpp
+  src/expr.cpp
+  src/list_values.cpp
   src/pipeline_parse.cpp
   src/pipeline_validate.cpp
+  src/program_check.cpp
   src/pipeline_yaml.cpp
   src/scheduler.cpp
   src/run_record.cpp

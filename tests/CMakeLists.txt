@@ -5,6 +5,7 @@ add_executable(framework_tests
   pipeline_test.cpp
   bad_pipelines_test.cpp
   scheduler_test.cpp
+  program_test.cpp
   cli_test.cpp
 )
 target_link_libraries(framework_tests PRIVATE bcse_core GTest::gtest GTest::gtest_main)

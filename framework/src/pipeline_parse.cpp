@@ -14,11 +14,15 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<std::string> kTopKeys = {"bcse", "name", "description", "extends", "plugin_path",
-                                           "stages", "program", "result"};
+                                           "stages", "program", "subprograms", "result"};
 const std::vector<std::string> kStageKeys = {"plugin", "params"};
 const std::vector<std::string> kCallKeys = {"call", "in", "out"};
 const std::vector<std::string> kIfKeys = {"if", "then", "else"};
 const std::vector<std::string> kLoopKeys = {"loop", "budget", "until", "do"};
+const std::vector<std::string> kForKeys = {"for", "in", "index", "reverse", "budget", "until", "do"};
+const std::vector<std::string> kRunKeys = {"run", "in", "out"};
+const std::vector<std::string> kSubKeys = {"in", "out", "do"};
+const char* kStepKinds = "'call', 'if', 'loop', 'for', 'set', 'run' or 'break'";
 const std::vector<std::string> kResultKeys = {"success", "cause", "record"};
 
 struct StageOverlay {
@@ -35,6 +39,7 @@ struct FileDoc {
   std::vector<StageOverlay> stages;
   std::optional<std::vector<Step>> program;
   Loc program_loc;
+  std::vector<SubProgram> subprograms;
   std::optional<Condition> success;
   std::optional<Condition> cause;
   std::optional<std::vector<std::pair<std::string, Loc>>> record;
@@ -90,6 +95,8 @@ class FileParser {
       } else if (key == "program") {
         doc.program_loc = loc(k);
         doc.program = parse_steps(v, "program");
+      } else if (key == "subprograms") {
+        parse_subprograms(v, doc);
       } else if (key == "result") {
         parse_result(v, doc);
       }
@@ -189,20 +196,31 @@ class FileParser {
   std::vector<Step> parse_steps(const YAML::Node& v, const std::string& path) {
     std::vector<Step> steps;
     if (!v.IsSequence()) {
-      d_.error(loc(v), "expected a list of steps (call, if or loop)");
+      d_.error(loc(v), std::string("expected a list of steps (") + kStepKinds + ")");
       return steps;
     }
     for (size_t i = 0; i < v.size(); ++i) {
       const YAML::Node& n = v[i];
       std::string p = path + "[" + std::to_string(i) + "]";
+      if (n.IsScalar() && n.Scalar() == "break") {
+        Step s;
+        s.kind = Step::Kind::Break;
+        s.loc = loc(n);
+        s.path = p;
+        steps.push_back(s);
+        continue;
+      }
       if (!n.IsMap()) {
-        d_.error(loc(n), "expected a step: a mapping with 'call', 'if' or 'loop'");
+        d_.error(loc(n), std::string("expected a step: a mapping with ") + kStepKinds + " (a plain 'break' leaves the innermost loop)");
         continue;
       }
       if (n["call"]) steps.push_back(parse_call(n, p));
       else if (n["if"]) steps.push_back(parse_if(n, p));
       else if (n["loop"]) steps.push_back(parse_loop(n, p));
-      else d_.error(loc(n), "step has no 'call', 'if' or 'loop' key");
+      else if (n["for"]) steps.push_back(parse_for(n, p));
+      else if (n["set"]) steps.push_back(parse_set(n, p));
+      else if (n["run"]) steps.push_back(parse_run(n, p));
+      else d_.error(loc(n), std::string("step has no ") + kStepKinds + " key");
     }
     return steps;
   }
@@ -222,6 +240,7 @@ class FileParser {
 
   static bool valid_value_name(const std::string& s) {
     if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
+    if (s == "and" || s == "or" || s == "not" || s == "true" || s == "false") return false;
     for (char c : s)
       if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
     return true;
@@ -253,23 +272,170 @@ class FileParser {
     return s;
   }
 
-  std::optional<Condition> condition(const YAML::Node& v, const std::string& what) {
+  // An expression written as a YAML scalar; positions point into its text.
+  ExprPtr expression(const YAML::Node& v, const std::string& what) {
     auto text = scalar(v, what);
-    if (!text) return std::nullopt;
+    if (!text) return nullptr;
+    Loc at = loc(v);
+    if (v.Tag() == "!") at.column += 1;  // past the opening quote
+    return parse_expr(*text, at, d_);
+  }
+
+  std::optional<Condition> condition(const YAML::Node& v, const std::string& what) {
+    ExprPtr e = expression(v, what);
+    if (!e) return std::nullopt;
     Condition c;
     c.loc = loc(v);
-    std::string t = *text;
-    if (t.rfind("not ", 0) == 0) {
+    c.expr = e;
+    if (e->op == Expr::Op::Name) {
+      c.value = e->name;
+    } else if (e->op == Expr::Op::Not && e->args[0]->op == Expr::Op::Name) {
+      c.value = e->args[0]->name;
       c.negate = true;
-      t = t.substr(4);
-      while (!t.empty() && t.front() == ' ') t.erase(t.begin());
     }
-    if (!valid_value_name(t)) {
-      d_.error(loc(v), "expected the name of a bool value (optionally 'not NAME'), got '" + *text + "'");
+    return c;
+  }
+
+  // A value name written as a scalar, checked to be a plain identifier.
+  std::optional<std::string> value_name(const YAML::Node& v, const std::string& what) {
+    auto s = scalar(v, what);
+    if (!s) return std::nullopt;
+    if (!valid_value_name(*s)) {
+      d_.error(loc(v), "value name '" + *s + "' must be a plain identifier (and not and, or, not, true, false)");
       return std::nullopt;
     }
-    c.value = t;
-    return c;
+    return s;
+  }
+
+  Step parse_set(const YAML::Node& n, const std::string& path) {
+    Step s;
+    s.kind = Step::Kind::Set;
+    s.loc = loc(n);
+    s.path = path;
+    for_each_key(n, {"set"}, "set key", [&](const std::string&, const YAML::Node&, const YAML::Node& v) {
+      if (!v.IsMap()) {
+        d_.error(loc(v), "expected a mapping of value names to expressions after 'set', e.g. {views: views + 1}");
+        return;
+      }
+      for_each_key(v, {}, "value", [&](const std::string& name, const YAML::Node& k, const YAML::Node& e) {
+        if (!valid_value_name(name)) {
+          d_.error(loc(k), "value name '" + name + "' must be a plain identifier (and not and, or, not, true, false)");
+          return;
+        }
+        if (ExprPtr x = expression(e, "an expression")) s.sets.push_back({name, x, loc(k)});
+      });
+    });
+    return s;
+  }
+
+  Step parse_for(const YAML::Node& n, const std::string& path) {
+    Step s;
+    s.kind = Step::Kind::For;
+    s.loc = loc(n);
+    s.path = path;
+    bool has_in = false, has_do = false;
+    for_each_key(n, kForKeys, "for key", [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
+      if (key == "for") {
+        s.var_loc = loc(v);
+        if (auto name = value_name(v, "the name each element is bound to")) s.var = *name;
+      } else if (key == "in") {
+        has_in = true;
+        if (ExprPtr e = expression(v, "a list value name or range(...)")) {
+          if (e->op != Expr::Op::Name && e->op != Expr::Op::Range)
+            d_.error(e->loc, "'in' of a 'for' takes a list value name or range(start, stop[, step]), got '" + to_string(*e) + "'");
+          else
+            s.over = e;
+        }
+      } else if (key == "index") {
+        if (auto name = value_name(v, "the name the element's position is bound to")) s.index_var = *name;
+      } else if (key == "reverse") {
+        if (!v.IsScalar() || (v.Scalar() != "true" && v.Scalar() != "false"))
+          d_.error(loc(v), "expected true or false for 'reverse'");
+        else
+          s.reverse = v.Scalar() == "true";
+      } else if (key == "budget") {
+        s.budget_loc = loc(v);
+        s.budget = parse_budget(v);
+      } else if (key == "until") {
+        if (auto c = condition(v, "a bool expression after 'until'")) s.cond = *c;
+      } else if (key == "do") {
+        has_do = true;
+        s.then_steps = parse_steps(v, path + ".do");
+      }
+    });
+    if (!has_in) d_.error(loc(n), "'for' step has no 'in' (a list value or range(...))");
+    if (!has_do) d_.error(loc(n), "'for' step has no 'do' list");
+    return s;
+  }
+
+  Step parse_run(const YAML::Node& n, const std::string& path) {
+    Step s;
+    s.kind = Step::Kind::Run;
+    s.loc = loc(n);
+    s.path = path;
+    for_each_key(n, kRunKeys, "run key", [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
+      if (key == "run") {
+        s.stage_loc = loc(v);
+        if (auto name = scalar(v, "a sub-program name")) s.stage = *name;
+      } else if (key == "in") {
+        parse_bindings(v, s.in);
+      } else if (key == "out") {
+        parse_bindings(v, s.out);
+      }
+    });
+    return s;
+  }
+
+  std::int64_t parse_budget(const YAML::Node& v) {
+    std::int64_t b = 0;
+    if (!v.IsScalar() || !YAML::convert<std::int64_t>::decode(v, b)) {
+      d_.error(loc(v), "expected a whole number of iterations for 'budget'");
+    } else if (b < 1) {
+      d_.error(loc(v), "loop budget is " + std::to_string(b) + ", expected at least 1");
+    } else {
+      return b;
+    }
+    return 0;
+  }
+
+  void parse_ports(const YAML::Node& v, std::vector<PortDecl>& out, const std::string& sub) {
+    if (!v.IsMap()) {
+      d_.error(loc(v), "expected a mapping of port names to value types for sub-program '" + sub + "', e.g. {frame: RgbdFrame}");
+      return;
+    }
+    for_each_key(v, {}, "port", [&](const std::string& port, const YAML::Node& k, const YAML::Node& t) {
+      if (!valid_value_name(port)) d_.error(loc(k), "port name '" + port + "' must be a plain identifier");
+      if (auto type = scalar(t, "a value type such as bool, int or RgbdFrame")) out.push_back({port, *type, loc(k)});
+    });
+  }
+
+  void parse_subprograms(const YAML::Node& v, FileDoc& doc) {
+    if (!v.IsMap()) {
+      d_.error(loc(v), "expected a mapping of sub-program names to {in, out, do}");
+      return;
+    }
+    for_each_key(v, {}, "sub-program", [&](const std::string& name, const YAML::Node& k, const YAML::Node& body) {
+      SubProgram sp;
+      sp.name = name;
+      sp.loc = loc(k);
+      if (!valid_value_name(name) || name == "program")
+        d_.error(loc(k), "sub-program name '" + name + "' must be a plain identifier other than 'program'");
+      if (!body.IsMap()) {
+        d_.error(loc(body), "expected a mapping with 'in', 'out' and 'do' for sub-program '" + name + "'");
+        return;
+      }
+      bool has_do = false;
+      for_each_key(body, kSubKeys, "sub-program key", [&](const std::string& key, const YAML::Node&, const YAML::Node& val) {
+        if (key == "in") parse_ports(val, sp.in, name);
+        else if (key == "out") parse_ports(val, sp.out, name);
+        else if (key == "do") {
+          has_do = true;
+          sp.body = parse_steps(val, name);
+        }
+      });
+      if (!has_do) d_.error(loc(k), "sub-program '" + name + "' has no 'do' list");
+      doc.subprograms.push_back(std::move(sp));
+    });
   }
 
   Step parse_if(const YAML::Node& n, const std::string& path) {
@@ -280,7 +446,7 @@ class FileParser {
     bool has_then = false;
     for_each_key(n, kIfKeys, "if key", [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
       if (key == "if") {
-        if (auto c = condition(v, "a bool value name after 'if'")) s.cond = *c;
+        if (auto c = condition(v, "a bool expression after 'if'")) s.cond = *c;
       } else if (key == "then") {
         has_then = true;
         s.then_steps = parse_steps(v, path + ".then");
@@ -304,17 +470,10 @@ class FileParser {
       } else if (key == "budget") {
         has_budget = true;
         s.budget_loc = loc(v);
-        std::int64_t b = 0;
-        if (!v.IsScalar() || !YAML::convert<std::int64_t>::decode(v, b)) {
-          d_.error(loc(v), "expected a whole number of iterations for 'budget'");
-        } else if (b < 1) {
-          d_.error(loc(v), "loop budget is " + std::to_string(b) + ", expected at least 1");
-        } else {
-          s.budget = b;
-        }
+        s.budget = parse_budget(v);
       } else if (key == "until") {
         has_until = true;
-        if (auto c = condition(v, "a bool value name after 'until'")) s.cond = *c;
+        if (auto c = condition(v, "a bool expression after 'until'")) s.cond = *c;
       } else if (key == "do") {
         has_do = true;
         s.then_steps = parse_steps(v, path + ".do");
@@ -333,10 +492,11 @@ class FileParser {
     }
     for_each_key(v, kResultKeys, "result key", [&](const std::string& key, const YAML::Node&, const YAML::Node& val) {
       if (key == "success") {
-        if (auto c = condition(val, "a bool value name")) doc.success = c;
+        if (auto c = condition(val, "a bool expression")) doc.success = c;
       } else if (key == "cause") {
         if (auto c = condition(val, "a string value name")) {
-          if (c->negate) d_.error(c->loc, "'cause' takes a string value name, not 'not NAME'");
+          if (c->expr->op != Expr::Op::Name) d_.error(c->loc, "'cause' takes a string value name, got '" + c->text() + "'");
+          c->expr = nullptr;
           doc.cause = c;
         }
       } else if (key == "record") {
@@ -381,6 +541,12 @@ void merge(Pipeline& p, FileDoc&& doc, Diagnostics& d) {
     p.program = std::move(*doc.program);
     p.program_loc = doc.program_loc;
   }
+  // A sub-program of the same name replaces the parent's whole.
+  for (auto& sp : doc.subprograms) {
+    auto it = std::find_if(p.subprograms.begin(), p.subprograms.end(), [&](const SubProgram& x) { return x.name == sp.name; });
+    if (it != p.subprograms.end()) *it = std::move(sp);
+    else p.subprograms.push_back(std::move(sp));
+  }
   if (doc.success) p.success = doc.success;
   if (doc.cause) p.cause = doc.cause;
   if (doc.record) p.record = std::move(*doc.record);
@@ -395,6 +561,13 @@ Step* find_loop(std::vector<Step>& steps, const std::string& name) {
   return nullptr;
 }
 
+Step* find_loop(Pipeline& p, const std::string& name) {
+  if (Step* f = find_loop(p.program, name)) return f;
+  for (auto& sp : p.subprograms)
+    if (Step* f = find_loop(sp.body, name)) return f;
+  return nullptr;
+}
+
 void apply_override(Pipeline& p, const Override& o, Diagnostics& d) {
   Loc where{"--set " + o.key + "=" + o.value, 0, 0};
   auto dot = o.key.find('.');
@@ -404,7 +577,7 @@ void apply_override(Pipeline& p, const Override& o, Diagnostics& d) {
   }
   std::string head = o.key.substr(0, dot), tail = o.key.substr(dot + 1);
   if (tail == "budget") {
-    if (Step* loop = find_loop(p.program, head)) {
+    if (Step* loop = find_loop(p, head)) {
       try {
         std::int64_t b = std::stoll(o.value);
         if (b < 1 || std::to_string(b) != o.value) throw std::invalid_argument("");
@@ -454,6 +627,11 @@ const StageDecl* Pipeline::stage(const std::string& n) const {
 }
 StageDecl* Pipeline::stage(const std::string& n) {
   for (auto& s : stages)
+    if (s.name == n) return &s;
+  return nullptr;
+}
+const SubProgram* Pipeline::subprogram(const std::string& n) const {
+  for (const auto& s : subprograms)
     if (s.name == n) return &s;
   return nullptr;
 }

@@ -32,11 +32,15 @@ void emit_bindings(YAML::Emitter& e, const char* key, const std::vector<Binding>
   e << YAML::EndMap;
 }
 
-std::string cond(const Condition& c) { return (c.negate ? "not " : "") + c.value; }
+std::string cond(const Condition& c) { return c.text(); }
 
 void emit_steps(YAML::Emitter& e, const std::vector<Step>& steps) {
   e << YAML::BeginSeq;
   for (const auto& s : steps) {
+    if (s.kind == Step::Kind::Break) {
+      e << "break";
+      continue;
+    }
     e << YAML::BeginMap;
     switch (s.kind) {
       case Step::Kind::Call:
@@ -60,6 +64,27 @@ void emit_steps(YAML::Emitter& e, const std::vector<Step>& steps) {
         e << YAML::Key << "do" << YAML::Value;
         emit_steps(e, s.then_steps);
         break;
+      case Step::Kind::For:
+        e << YAML::Key << "for" << YAML::Value << s.var;
+        e << YAML::Key << "in" << YAML::Value << to_string(*s.over);
+        if (!s.index_var.empty()) e << YAML::Key << "index" << YAML::Value << s.index_var;
+        if (s.reverse) e << YAML::Key << "reverse" << YAML::Value << true;
+        if (s.budget > 0) e << YAML::Key << "budget" << YAML::Value << s.budget;
+        if (s.cond.expr) e << YAML::Key << "until" << YAML::Value << cond(s.cond);
+        e << YAML::Key << "do" << YAML::Value;
+        emit_steps(e, s.then_steps);
+        break;
+      case Step::Kind::Set:
+        e << YAML::Key << "set" << YAML::Value << YAML::Flow << YAML::BeginMap;
+        for (const auto& a : s.sets) e << YAML::Key << a.value << YAML::Value << to_string(*a.expr);
+        e << YAML::EndMap;
+        break;
+      case Step::Kind::Run:
+        e << YAML::Key << "run" << YAML::Value << s.stage;
+        emit_bindings(e, "in", s.in);
+        emit_bindings(e, "out", s.out);
+        break;
+      case Step::Kind::Break: break;
     }
     e << YAML::EndMap;
   }
@@ -91,6 +116,22 @@ std::string to_yaml(const Pipeline& p) {
   e << YAML::EndMap;
   e << YAML::Key << "program" << YAML::Value;
   emit_steps(e, p.program);
+  if (!p.subprograms.empty()) {
+    e << YAML::Key << "subprograms" << YAML::Value << YAML::BeginMap;
+    for (const auto& sp : p.subprograms) {
+      e << YAML::Key << sp.name << YAML::Value << YAML::BeginMap;
+      for (const auto* ports : {&sp.in, &sp.out}) {
+        if (ports->empty()) continue;
+        e << YAML::Key << (ports == &sp.in ? "in" : "out") << YAML::Value << YAML::Flow << YAML::BeginMap;
+        for (const auto& pd : *ports) e << YAML::Key << pd.name << YAML::Value << pd.type;
+        e << YAML::EndMap;
+      }
+      e << YAML::Key << "do" << YAML::Value;
+      emit_steps(e, sp.body);
+      e << YAML::EndMap;
+    }
+    e << YAML::EndMap;
+  }
   if (p.success) {
     e << YAML::Key << "result" << YAML::Value << YAML::BeginMap;
     e << YAML::Key << "success" << YAML::Value << cond(*p.success);

@@ -36,11 +36,16 @@ json episode_json(const EpisodeResult& e, bool with_timing) {
   json steps = json::array();
   for (const auto& s : e.steps) {
     json sj = {{"step", s.path}, {"stage", s.stage}, {"op", s.op}, {"iteration", s.iteration}, {"ok", s.ok}};
+    if (!s.iterations.empty()) sj["iterations"] = s.iterations;
     if (!s.ok) sj["error"] = s.error;
     if (with_timing) sj["ms"] = s.millis;
     steps.push_back(sj);
   }
   j["steps"] = steps;
+  json loops = json::array();
+  for (const auto& l : e.loops)
+    loops.push_back({{"step", l.path}, {"loop", l.name}, {"iterations", l.iterations}, {"stopped", l.stopped}});
+  j["loops"] = loops;
   if (with_timing) {
     j["scene_path"] = e.spec.scene;
     j["ms"] = e.millis;

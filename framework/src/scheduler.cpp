@@ -114,39 +114,141 @@ struct StepFailure : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Runs program steps. Each sub-program call gets its own scope of values;
+// `prefix` places its steps under the call site in the records.
 class Interpreter {
  public:
-  Interpreter(std::map<std::string, Instance>& inst, EpisodeResult& result) : inst_(inst), result_(result) {}
+  Interpreter(const Pipeline& p, std::map<std::string, Instance>& inst, EpisodeResult& result)
+      : p_(p), inst_(inst), result_(result) {}
   std::map<std::string, Value> values;
 
-  void exec(const std::vector<Step>& steps, int iteration) {
-    for (const auto& s : steps) {
-      switch (s.kind) {
-        case Step::Kind::Call: call(s, iteration); break;
-        case Step::Kind::If: exec(truth(s.cond) ? s.then_steps : s.else_steps, iteration); break;
-        case Step::Kind::Loop:
-          for (std::int64_t i = 1; i <= s.budget; ++i) {
-            exec(s.then_steps, static_cast<int>(i));
-            if (truth(s.cond)) break;
-          }
-          break;
-      }
-    }
-  }
+  void run_main() { (void)exec(p_.program, values, ""); }
 
-  bool truth(const Condition& c) const {
-    auto it = values.find(c.value);
-    if (it == values.end()) throw StepFailure("condition value '" + c.value + "' was never written");
-    return it->second.as<bool>() != c.negate;
+  bool truth(const Condition& c, const std::map<std::string, Value>& vals) const {
+    return eval_in(*c.expr, vals, c.text()).b;
   }
 
  private:
-  void call(const Step& s, int iteration) {
+  enum class Flow { Next, Break };
+
+  Scalar eval_in(const Expr& e, const std::map<std::string, Value>& vals, const std::string& where) const {
+    try {
+      return eval(e, [&](const std::string& n) -> const Value* {
+        auto it = vals.find(n);
+        return it == vals.end() ? nullptr : &it->second;
+      });
+    } catch (const std::exception& ex) {
+      throw StepFailure("'" + where + "': " + ex.what());
+    }
+  }
+
+  Flow exec(const std::vector<Step>& steps, std::map<std::string, Value>& vals, const std::string& prefix) {
+    for (const auto& s : steps) {
+      switch (s.kind) {
+        case Step::Kind::Call: call(s, vals, prefix); break;
+        case Step::Kind::If:
+          if (exec(truth(s.cond, vals) ? s.then_steps : s.else_steps, vals, prefix) == Flow::Break) return Flow::Break;
+          break;
+        case Step::Kind::Loop: loop(s, vals, prefix); break;
+        case Step::Kind::For: for_each(s, vals, prefix); break;
+        case Step::Kind::Set:
+          for (const auto& a : s.sets) vals[a.value] = eval_in(*a.expr, vals, prefix + s.path + " set " + a.value).to_value();
+          break;
+        case Step::Kind::Run: run(s, vals, prefix); break;
+        case Step::Kind::Break: return Flow::Break;
+      }
+    }
+    return Flow::Next;
+  }
+
+  void loop(const Step& s, std::map<std::string, Value>& vals, const std::string& prefix) {
+    LoopRecord rec{prefix + s.path, s.loop_name, 0, "budget"};
+    iters_.push_back(0);
+    for (std::int64_t i = 1; i <= s.budget; ++i) {
+      iters_.back() = static_cast<int>(i);
+      rec.iterations = static_cast<int>(i);
+      if (exec(s.then_steps, vals, prefix) == Flow::Break) {
+        rec.stopped = "break";
+        break;
+      }
+      if (truth(s.cond, vals)) {
+        rec.stopped = "until";
+        break;
+      }
+    }
+    iters_.pop_back();
+    result_.loops.push_back(rec);
+  }
+
+  void for_each(const Step& s, std::map<std::string, Value>& vals, const std::string& prefix) {
+    LoopRecord rec{prefix + s.path, "for " + s.var, 0, "end"};
+    // Elements: a list value (copied first: the body may rebind its name) or an int range.
+    Value list;
+    std::int64_t start = 0, stop = 0, step = 1;
+    std::size_t count = 0;
+    if (s.over->op == Expr::Op::Name) {
+      auto it = vals.find(s.over->name);
+      if (it == vals.end()) throw StepFailure(prefix + s.path + ": 'for' list '" + s.over->name + "' was never written");
+      list = it->second;
+      count = list_size(list);
+    } else {
+      std::vector<std::int64_t> a;
+      for (const auto& x : s.over->args) a.push_back(eval_in(*x, vals, prefix + s.path + " range").i);
+      if (a.size() == 1) stop = a[0];
+      else start = a[0], stop = a[1];
+      if (a.size() == 3) step = a[2];
+      if (step == 0) throw StepFailure(prefix + s.path + ": range step is 0");
+      const long double n = (static_cast<long double>(stop) - start + step + (step > 0 ? -1 : 1)) / step;
+      count = n > 0 ? static_cast<std::size_t>(n) : 0;
+    }
+    iters_.push_back(0);
+    for (std::size_t k = 0; k < count; ++k) {
+      if (s.budget > 0 && static_cast<std::int64_t>(k) >= s.budget) {
+        rec.stopped = "budget";
+        break;
+      }
+      iters_.back() = static_cast<int>(k + 1);
+      rec.iterations = static_cast<int>(k + 1);
+      const std::size_t pos = s.reverse ? count - 1 - k : k;
+      if (s.over->op == Expr::Op::Name) vals[s.var] = list_element(list, pos);
+      else vals[s.var] = Value::make(static_cast<std::int64_t>(start + static_cast<std::int64_t>(k) * step));
+      if (!s.index_var.empty()) vals[s.index_var] = Value::make(static_cast<std::int64_t>(pos));
+      if (exec(s.then_steps, vals, prefix) == Flow::Break) {
+        rec.stopped = "break";
+        break;
+      }
+      if (s.cond.expr && truth(s.cond, vals)) {
+        rec.stopped = "until";
+        break;
+      }
+    }
+    iters_.pop_back();
+    result_.loops.push_back(rec);
+  }
+
+  void run(const Step& s, std::map<std::string, Value>& vals, const std::string& prefix) {
+    const SubProgram* sp = p_.subprogram(s.stage);
+    std::map<std::string, Value> scope;
+    for (const auto& b : s.in) {
+      auto it = vals.find(b.value);
+      if (it == vals.end()) throw StepFailure(prefix + s.path + ": input '" + b.port + "' of '" + s.stage + "' was never written");
+      scope[b.port] = it->second;
+    }
+    (void)exec(sp->body, scope, prefix + s.path + "/");
+    for (const auto& b : s.out) {
+      auto it = scope.find(b.port);
+      if (it == scope.end()) throw StepFailure(prefix + s.path + ": sub-program '" + s.stage + "' did not write '" + b.port + "'");
+      vals[b.value] = it->second;
+    }
+  }
+
+  void call(const Step& s, std::map<std::string, Value>& vals, const std::string& prefix) {
     Instance& in = inst_.at(s.stage);
-    StepRecord rec{s.path, s.stage, s.op, iteration, 0, true, ""};
+    StepRecord rec{prefix + s.path, s.stage, s.op, iters_.empty() ? 0 : iters_.back(), 0, true, ""};
+    if (iters_.size() > 1) rec.iterations = iters_;
     const auto& ops = in.decl->type->spec.ops;
     const auto op = std::find_if(ops.begin(), ops.end(), [&](const OpSpec& o) { return o.name == s.op; });
-    StepIo io(s, *op, values);
+    StepIo io(s, *op, vals);
     auto start = Clock::now();
     try {
       in.stage->run(s.op, io, *in.ctx);
@@ -160,11 +262,13 @@ class Interpreter {
     }
     rec.millis = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     result_.steps.push_back(rec);
-    if (!rec.ok) throw StepFailure(s.path + " (" + s.stage + "." + s.op + "): " + rec.error);
+    if (!rec.ok) throw StepFailure(rec.path + " (" + s.stage + "." + s.op + "): " + rec.error);
   }
 
+  const Pipeline& p_;
   std::map<std::string, Instance>& inst_;
   EpisodeResult& result_;
+  std::vector<int> iters_;  ///< iteration of each enclosing loop, outermost first
 };
 
 std::string library_of(const StageDecl& d) {
@@ -224,7 +328,7 @@ RunSummary run_pipeline(const Pipeline& p, const Registry& registry, const RunOp
     fs::path ep_dir = opt.out_dir.empty() ? fs::path() : opt.out_dir / ("episode-" + std::to_string(k));
     if (!ep_dir.empty()) fs::create_directories(ep_dir);
     auto t0 = Clock::now();
-    Interpreter interp(inst, r);
+    Interpreter interp(p, inst, r);
     try {
       for (auto& [n, i] : inst) i.ctx->begin(static_cast<int>(k), ep_dir, &readers);
       r.spec.seed = splitmix(opt.seed ^ splitmix(k + 1));
@@ -236,11 +340,11 @@ RunSummary run_pipeline(const Pipeline& p, const Registry& registry, const RunOp
         }
       }
       interp.values["instruction"] = Value::make(r.spec.instruction);
-      interp.exec(p.program, 0);
-      bool ok = interp.truth(*p.success);
+      interp.run_main();
+      bool ok = interp.truth(*p.success, interp.values);
       r.status = ok ? EpisodeResult::Status::Success : EpisodeResult::Status::Failed;
       if (!ok) {
-        r.cause = "'" + std::string(p.success->negate ? "not " : "") + p.success->value + "' is false";
+        r.cause = "'" + p.success->text() + "' is false";
         // The pipeline's own explanation, when the path taken wrote one.
         if (p.cause)
           if (auto it = interp.values.find(p.cause->value); it != interp.values.end() && !it->second.as<std::string>().empty())

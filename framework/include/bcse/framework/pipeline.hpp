@@ -3,6 +3,7 @@
 #pragma once
 
 #include "bcse/framework/diagnostics.hpp"
+#include "bcse/framework/expr.hpp"
 #include "bcse/framework/registry.hpp"
 #include "bcse/params.hpp"
 
@@ -43,26 +44,57 @@ struct Binding {
   bool implicit = false;  ///< port bound to the value of its own name
 };
 
+/// A condition: an expression (see expr.hpp). `value`/`negate` also hold a
+/// plain `NAME` or `not NAME` (and the name of `result.cause`).
 struct Condition {
   std::string value;
   bool negate = false;  ///< written as "not NAME"
   Loc loc;
+  ExprPtr expr;  ///< null only for `result.cause` (a value name)
+  std::string text() const { return expr ? to_string(*expr) : value; }
+};
+
+/// `set:` one value to an expression.
+struct Assignment {
+  std::string value;
+  ExprPtr expr;
+  Loc loc;  ///< of the value's key
 };
 
 struct Step {
-  enum class Kind { Call, If, Loop } kind = Kind::Call;
+  enum class Kind { Call, If, Loop, Set, For, Run, Break } kind = Kind::Call;
   Loc loc;
-  std::string path;  ///< "program[2].else[0]", stable in records
-  // Call
+  std::string path;  ///< "program[2].else[0]", stable in records; "NAME[0]" inside sub-program NAME
+  // Call (stage.op) / Run (sub-program in `stage`, its name's place in stage_loc)
   std::string stage, op;
   Loc stage_loc;
-  std::vector<Binding> in, out;
-  // If / Loop
-  Condition cond;  ///< If: the condition; Loop: `until`
-  std::vector<Step> then_steps, else_steps;  ///< Loop: body in then_steps
+  std::vector<Binding> in, out;  ///< Run: sub-program port -> caller value
+  // If / Loop / For
+  Condition cond;  ///< If: the condition; Loop, For: `until` (For: optional, null expr)
+  std::vector<Step> then_steps, else_steps;  ///< Loop, For: body in then_steps
   std::string loop_name;
-  std::int64_t budget = 0;
+  std::int64_t budget = 0;  ///< For: 0 = no cap (a list); a range needs one
   Loc budget_loc;
+  // Set
+  std::vector<Assignment> sets;
+  // For: `for: var`, `in: list value or range(...)`, `index: name`, `reverse: true`
+  std::string var, index_var;
+  Loc var_loc;
+  ExprPtr over;
+  bool reverse = false;
+};
+
+/// A named sub-program: typed inputs and outputs, its own scope of values.
+struct PortDecl {
+  std::string name, type;
+  Loc loc;
+};
+struct SubProgram {
+  std::string name;
+  Loc loc;
+  std::vector<PortDecl> in, out;
+  std::vector<Step> body;
+  std::map<std::string, std::string> value_types;  ///< after validation
 };
 
 struct Pipeline {
@@ -72,6 +104,7 @@ struct Pipeline {
   std::vector<StageDecl> stages;  ///< in order of first declaration
   std::vector<Step> program;
   Loc program_loc;
+  std::vector<SubProgram> subprograms;  ///< `subprograms:`, in order of first declaration
   std::optional<Condition> success;  ///< result.success
   std::optional<Condition> cause;    ///< result.cause: a string value explaining a failed episode
   std::vector<std::pair<std::string, Loc>> record;  ///< result.record
@@ -81,6 +114,7 @@ struct Pipeline {
 
   const StageDecl* stage(const std::string& name) const;
   StageDecl* stage(const std::string& name);
+  const SubProgram* subprogram(const std::string& name) const;
 };
 
 /// `--set stage.param=value` or `--set loop.budget=N` from the command line.

@@ -25,6 +25,15 @@ struct StepRecord {
   double millis = 0;
   bool ok = true;
   std::string error;
+  std::vector<int> iterations{};  ///< every enclosing loop's iteration, outermost first, when loops nest
+};
+
+/// How a `loop` or `for` ended: after how many iterations, and why.
+struct LoopRecord {
+  std::string path;  ///< of the loop step, call sites of sub-programs included
+  std::string name;  ///< the loop's name, or "for VAR"
+  int iterations = 0;
+  std::string stopped;  ///< "until", "budget", "break" or "end" (a `for` ran out of elements)
 };
 
 struct EpisodeResult {
@@ -32,6 +41,7 @@ struct EpisodeResult {
   enum class Status { Success, Failed, Error } status = Status::Failed;
   std::string cause;  ///< for Failed (the success value was false) or Error (a stage threw)
   std::vector<StepRecord> steps;
+  std::vector<LoopRecord> loops;  ///< in the order the loops ended
   std::vector<std::string> ground_truth_readers;  ///< instances that read ground truth
   std::string values_json;  ///< recorded values, as a JSON object
   double millis = 0;

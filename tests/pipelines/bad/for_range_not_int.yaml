@@ -1,0 +1,11 @@
+bcse: 1
+stages:
+  src: {plugin: fixture.source}
+program:
+  - call: src.emit
+  - for: k
+    in: range(value)
+    budget: 10
+    do:
+      - call: src.greet
+result: {success: flag}
