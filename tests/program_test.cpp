@@ -328,6 +328,14 @@ result:
 }
 
 TEST(Program, ResolvedYamlRoundTripsEveryStepKind) {
+  for (const fs::path& f : {fs::path(BCSE_PROJECT_PIPELINES) / "examples" / "track_recovery.yaml",
+                            fs::path(BCSE_TEST_PIPELINES) / "good" / "program_language.yaml"}) {
+    SCOPED_TRACE(f.string());
+    Pipeline p = load_pipeline(f, registry());
+    Pipeline q = parse_pipeline_text(to_yaml(p), f);
+    validate_pipeline(q, registry());
+    EXPECT_EQ(to_yaml(q), to_yaml(p));
+  }
   const fs::path f = fs::path(BCSE_PROJECT_PIPELINES) / "examples" / "view_search.yaml";
   Pipeline p = load_pipeline(f, registry());
   const std::string once = to_yaml(p);
@@ -388,4 +396,77 @@ TEST(Program, TrackRecoveryFindsTheNewestFrameWhereTheTargetWasSeen) {
       EXPECT_EQ(v["frame"].get<int>(), -1);
     }
   }
+}
+
+TEST(Program, PipelineParamIsSetFromTheCommandLine) {
+  const fs::path f = fs::path(BCSE_PROJECT_PIPELINES) / "examples" / "view_search.yaml";
+  Pipeline p = load_pipeline(f, registry(), {{"view_budget", "1"}});
+  int max_views = 0;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    RunSummary s = run_pipeline(p, registry(), {.seed = seed});
+    max_views = std::max(max_views, json::parse(s.episodes.at(0).values_json)["views"].get<int>());
+  }
+  EXPECT_EQ(max_views, 1);
+  EXPECT_NE(to_yaml(p).find("view_budget: 1"), std::string::npos);
+  try {
+    load_pipeline(f, registry(), {{"view_budgt", "2"}, {"view_budget", "two"}});
+    FAIL();
+  } catch (const LoadError& e) {
+    const std::string s = e.what();
+    EXPECT_NE(s.find("--set view_budgt=2: error: no pipeline param named 'view_budgt' (did you mean 'view_budget'?)"), std::string::npos) << s;
+    EXPECT_NE(s.find("--set view_budget=two: error: pipeline param 'view_budget' takes a literal bool, int or double, got 'two'"),
+              std::string::npos) << s;
+  }
+}
+
+TEST(Program, TheLanguageCorpusPipelineRuns) {
+  Pipeline p = load_pipeline(fs::path(BCSE_TEST_PIPELINES) / "good" / "program_language.yaml", registry());
+  RunSummary s = run_pipeline(p, registry(), {});
+  const auto& e = s.episodes.at(0);
+  EXPECT_EQ(e.status, EpisodeResult::Status::Success) << e.cause << " " << e.values_json;
+}
+
+namespace {
+std::string reprint(const std::string& text) {
+  Diagnostics d;
+  ExprPtr e = parse_expr(text, {"f.yaml", 3, 10}, d);
+  return e ? to_string(*e) : "error: " + d.items().at(0).str();
+}
+Scalar value_of(const std::string& text) {
+  Diagnostics d;
+  ExprPtr e = parse_expr(text, {"f.yaml", 1, 1}, d);
+  EXPECT_TRUE(e) << d.str();
+  return eval(*e, [](const std::string&) { return nullptr; });
+}
+}  // namespace
+
+TEST(Expr, PrecedenceAndCanonicalText) {
+  EXPECT_EQ(reprint("a or b and not c"), "a or b and not c");
+  EXPECT_EQ(reprint("(a or b) and c"), "(a or b) and c");
+  EXPECT_EQ(reprint("((x))  >=  1"), "x >= 1");
+  EXPECT_EQ(reprint("1 - (2 - 3)"), "1 - (2 - 3)");
+  EXPECT_EQ(reprint("1 - 2 - 3"), "1 - 2 - 3");
+  EXPECT_EQ(reprint("(a == b) == c"), "(a == b) == c");
+  EXPECT_EQ(reprint("len(views) == 0 or 2.0 > 1e-3"), "len(views) == 0 or 2.0 > 0.001");
+}
+
+TEST(Expr, EvaluatesIntsExactlyAndMixesToDouble) {
+  EXPECT_EQ(value_of("7 - 10").i, -3);
+  EXPECT_EQ(value_of("7 - 10").type, Scalar::Type::Int);
+  EXPECT_EQ(value_of("1 + 0.5").type, Scalar::Type::Double);
+  EXPECT_DOUBLE_EQ(value_of("1 + 0.5").d, 1.5);
+  EXPECT_TRUE(value_of("3 == 3.0 and 2 < 2.5 and not (1 > 2) and true != false").b);
+  EXPECT_FALSE(value_of("9007199254740993 == 9007199254740992").b);  // ints compare exactly, not as doubles
+  EXPECT_TRUE(value_of("false or -(-3) >= 3").b);
+}
+
+TEST(Expr, ErrorsPointAtTheirToken) {
+  EXPECT_EQ(reprint("a <"), "error: f.yaml:3:13: error: expression 'a <' ends early, expected a value");
+  EXPECT_EQ(reprint("a and"), "error: f.yaml:3:15: error: expression 'a and' ends early, expected a value");
+  EXPECT_EQ(reprint("a # b"), "error: f.yaml:3:12: error: unexpected '#' in expression 'a # b'");
+  EXPECT_EQ(reprint("len(3)"), "error: f.yaml:3:14: error: len() takes the name of a list value");
+  EXPECT_EQ(reprint("3x > 1"), "error: f.yaml:3:10: error: unexpected '3x' in expression '3x > 1'");
+  std::string long_sum = "a";
+  for (int i = 0; i < 300; ++i) long_sum += " + a";
+  EXPECT_NE(reprint(long_sum).find("expression is too long"), std::string::npos);
 }

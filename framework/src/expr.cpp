@@ -99,6 +99,7 @@ class Parser {
       if (t.kind == Token::Kind::Bad) return fail(t, "unexpected '" + t.text + "' in expression '" + text_ + "'");
     if (toks_.size() == 1) return fail(toks_[0], "empty expression");
     ExprPtr e = parse_or();
+    if (failed_) return nullptr;
     if (e && peek().kind != Token::Kind::End)
       return fail(peek(), "unexpected '" + peek().text + "' in expression '" + text_ + "'" +
                               (peek().kind == Token::Kind::Sym && is_cmp(peek().text)
@@ -121,6 +122,8 @@ class Parser {
     return nullptr;
   }
   std::shared_ptr<Expr> node(Expr::Op op, const Token& t) {
+    // Bounds the tree, so printing, typing and evaluating cannot recurse deeply.
+    if (++nodes_ == 257) fail(t, "expression is too long (more than 256 terms and operators)");
     auto e = std::make_shared<Expr>();
     e->op = op;
     e->loc = loc_of(t);
@@ -282,6 +285,7 @@ class Parser {
   std::vector<Token> toks_;
   std::size_t k_ = 0;
   int depth_ = 0;
+  int nodes_ = 0;
   bool failed_ = false;
 };
 

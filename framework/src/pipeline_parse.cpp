@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<std::string> kTopKeys = {"bcse", "name", "description", "extends", "plugin_path",
-                                           "stages", "program", "subprograms", "result"};
+                                           "params", "stages", "program", "subprograms", "result"};
 const std::vector<std::string> kStageKeys = {"plugin", "params"};
 const std::vector<std::string> kCallKeys = {"call", "in", "out"};
 const std::vector<std::string> kIfKeys = {"if", "then", "else"};
@@ -24,6 +24,12 @@ const std::vector<std::string> kRunKeys = {"run", "in", "out"};
 const std::vector<std::string> kSubKeys = {"in", "out", "do"};
 const char* kStepKinds = "'call', 'if', 'loop', 'for', 'set', 'run' or 'break'";
 const std::vector<std::string> kResultKeys = {"success", "cause", "record"};
+
+// A literal: true, false, a number, or a negated number.
+bool is_literal(const Expr& e) {
+  if (e.op == Expr::Op::Neg) return e.args[0]->op == Expr::Op::Int || e.args[0]->op == Expr::Op::Double;
+  return e.op == Expr::Op::Bool || e.op == Expr::Op::Int || e.op == Expr::Op::Double;
+}
 
 struct StageOverlay {
   std::string name;
@@ -40,6 +46,7 @@ struct FileDoc {
   std::optional<std::vector<Step>> program;
   Loc program_loc;
   std::vector<SubProgram> subprograms;
+  std::vector<Assignment> params;
   std::optional<Condition> success;
   std::optional<Condition> cause;
   std::optional<std::vector<std::pair<std::string, Loc>>> record;
@@ -95,6 +102,8 @@ class FileParser {
       } else if (key == "program") {
         doc.program_loc = loc(k);
         doc.program = parse_steps(v, "program");
+      } else if (key == "params") {
+        parse_params(v, doc);
       } else if (key == "subprograms") {
         parse_subprograms(v, doc);
       } else if (key == "result") {
@@ -409,6 +418,25 @@ class FileParser {
     });
   }
 
+  void parse_params(const YAML::Node& v, FileDoc& doc) {
+    if (!v.IsMap()) {
+      d_.error(loc(v), "expected a mapping of pipeline param names to literal values, e.g. {view_budget: 8}");
+      return;
+    }
+    for_each_key(v, {}, "pipeline param", [&](const std::string& name, const YAML::Node& k, const YAML::Node& e) {
+      if (!valid_value_name(name) || name == "instruction") {
+        d_.error(loc(k), "pipeline param name '" + name + "' must be a plain identifier other than 'instruction'");
+        return;
+      }
+      ExprPtr x = expression(e, "a literal bool, int or double");
+      if (x && !is_literal(*x)) {
+        d_.error(x->loc, "pipeline param '" + name + "' takes a literal bool, int or double, got '" + to_string(*x) + "'");
+        return;
+      }
+      if (x) doc.params.push_back({name, x, loc(k)});
+    });
+  }
+
   void parse_subprograms(const YAML::Node& v, FileDoc& doc) {
     if (!v.IsMap()) {
       d_.error(loc(v), "expected a mapping of sub-program names to {in, out, do}");
@@ -541,6 +569,11 @@ void merge(Pipeline& p, FileDoc&& doc, Diagnostics& d) {
     p.program = std::move(*doc.program);
     p.program_loc = doc.program_loc;
   }
+  for (auto& a : doc.params) {
+    auto it = std::find_if(p.params.begin(), p.params.end(), [&](const Assignment& x) { return x.value == a.value; });
+    if (it != p.params.end()) *it = std::move(a);
+    else p.params.push_back(std::move(a));
+  }
   // A sub-program of the same name replaces the parent's whole.
   for (auto& sp : doc.subprograms) {
     auto it = std::find_if(p.subprograms.begin(), p.subprograms.end(), [&](const SubProgram& x) { return x.name == sp.name; });
@@ -572,7 +605,22 @@ void apply_override(Pipeline& p, const Override& o, Diagnostics& d) {
   Loc where{"--set " + o.key + "=" + o.value, 0, 0};
   auto dot = o.key.find('.');
   if (dot == std::string::npos) {
-    d.error(where, "expected 'stage.param=value' or 'loop.budget=N'");
+    auto it = std::find_if(p.params.begin(), p.params.end(), [&](const Assignment& a) { return a.value == o.key; });
+    if (it == p.params.end()) {
+      std::vector<std::string> names;
+      for (const auto& a : p.params) names.push_back(a.value);
+      d.error(where, "no pipeline param named '" + o.key + "'" + did_you_mean(o.key, names) +
+                         "; expected 'stage.param=value', 'loop.budget=N' or 'PARAM=value' for a name under 'params'");
+      return;
+    }
+    Diagnostics local;
+    ExprPtr x = parse_expr(o.value, where, local);
+    if (!x || !is_literal(*x)) {
+      d.error(where, "pipeline param '" + o.key + "' takes a literal bool, int or double, got '" + o.value + "'");
+      return;
+    }
+    it->expr = x;
+    it->loc = where;
     return;
   }
   std::string head = o.key.substr(0, dot), tail = o.key.substr(dot + 1);

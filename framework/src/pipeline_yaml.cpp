@@ -99,6 +99,11 @@ std::string to_yaml(const Pipeline& p) {
   e << YAML::Key << "bcse" << YAML::Value << 1;
   if (!p.name.empty()) e << YAML::Key << "name" << YAML::Value << p.name;
   if (!p.description.empty()) e << YAML::Key << "description" << YAML::Value << p.description;
+  if (!p.params.empty()) {
+    e << YAML::Key << "params" << YAML::Value << YAML::BeginMap;
+    for (const auto& a : p.params) e << YAML::Key << a.value << YAML::Value << to_string(*a.expr);
+    e << YAML::EndMap;
+  }
   e << YAML::Key << "stages" << YAML::Value << YAML::BeginMap;
   for (const auto& st : p.stages) {
     e << YAML::Key << st.name << YAML::Value << YAML::BeginMap;

@@ -74,9 +74,16 @@ class BodyChecker {
     types_["instruction"] = "string";
     writer_loc_["instruction"] = p_.program_loc;
     writers_["instruction"].push_back({Writer::Kind::Plain, "the episode", p_.program_loc});
-    collect(p_.program);
     Flow f;
     f.definite.insert("instruction");
+    for (const auto& a : p_.params) {
+      types_[a.value] = type_of(*a.expr, [](const std::string&) { return std::string(); }, nullptr);
+      writer_loc_[a.value] = a.loc;
+      writers_[a.value].push_back({Writer::Kind::Plain, "pipeline param '" + a.value + "'", a.loc});
+      params_.insert(a.value);
+      f.definite.insert(a.value);
+    }
+    collect(p_.program);
     f = flow(p_.program, f);
     if (p_.success) {
       check_cond(*p_.success, f, "result 'success'");
@@ -159,6 +166,7 @@ class BodyChecker {
 
   // Records a writer's type; every writer of a value must agree.
   void declare(const std::string& value, const std::string& type, const Loc& loc, const std::string& by) {
+    if (read_only(value, loc)) return;
     auto [it, fresh] = types_.emplace(value, type);
     if (fresh) {
       writer_loc_[value] = loc;
@@ -166,6 +174,14 @@ class BodyChecker {
       d_.error(loc, "value '" + value + "' is written here as " + type + " by " + by + ", but as " + it->second + " at " +
                         writer_loc_[value].str());
     }
+  }
+
+  // Pipeline params are read-only: one value for the whole episode.
+  bool read_only(const std::string& value, const Loc& loc) {
+    if (!params_.count(value)) return false;
+    d_.error(loc, "value '" + value + "' is a pipeline param (declared at " + writer_loc_[value].str() +
+                      "); params are read-only, copy it to write: set: {my_" + value + ": " + value + "}");
+    return true;
   }
 
   // Pass 1: every value's type from its writers, and port/op checks.
@@ -204,7 +220,7 @@ class BodyChecker {
             const std::string t = type_of(*a.expr, [&](const std::string& n) { return type_or_empty(n); }, nullptr);
             if (!t.empty() && t != "bool" && t != "int" && t != "double") continue;  // reported in pass 2
             if (!t.empty()) declare(a.value, t, a.loc, "a set step");
-            else writer_loc_.emplace(a.value, a.loc);  // type unknown: its reads are errors
+            else if (!read_only(a.value, a.loc)) writer_loc_.emplace(a.value, a.loc);  // type unknown: its reads are errors
             writers_[a.value].push_back({Writer::Kind::Plain, "a set step", a.loc});
           }
           break;
@@ -555,6 +571,7 @@ class BodyChecker {
   std::map<std::string, std::vector<Writer>> writers_;
   std::vector<std::vector<Flow>> breaks_;  ///< per enclosing loop: the flows at its breaks
   std::vector<Summary::Need> needs_;
+  std::set<std::string> params_;
   bool unresolved_ = false;
 };
 

@@ -340,6 +340,7 @@ RunSummary run_pipeline(const Pipeline& p, const Registry& registry, const RunOp
         }
       }
       interp.values["instruction"] = Value::make(r.spec.instruction);
+      for (const auto& a : p.params) interp.values[a.value] = eval(*a.expr, [](const std::string&) { return nullptr; }).to_value();
       interp.run_main();
       bool ok = interp.truth(*p.success, interp.values);
       r.status = ok ? EpisodeResult::Status::Success : EpisodeResult::Status::Failed;

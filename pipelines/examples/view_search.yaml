@@ -7,6 +7,8 @@
 bcse: 1
 name: view_search
 description: Search until found, no feasible view or budget spent; one refinement view from the same budget (std stages only).
+params:
+  view_budget: 4                   # views after the initial observation; `--set view_budget=8`
 stages:
   sensor:   {plugin: std.chance, params: {p: 0.3}}   # Point finds the target in a new view
   planner:  {plugin: std.chance, params: {p: 0.85}}  # a feasible view with a motion plan remains
@@ -20,7 +22,7 @@ subprograms:
       - call: sensor.draw
         out: {hit: found}
 program:
-  - set: {views: 0, view_budget: 4, feasible: true, complete: false, refined: false}
+  - set: {views: 0, feasible: true, complete: false, refined: false}
   - call: sensor.draw              # the initial observation, not counted
     out: {hit: found}
   - if: not found

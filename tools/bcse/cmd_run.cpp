@@ -30,7 +30,7 @@ Command add_run_command(CLI::App& app, PluginOptions& plugins) {
   sub->add_option("--seed", o->seed, "run seed; the same seed gives the same results");
   sub->add_option("--out", o->out, "folder for run.json and results.json (default: runs/<pipeline name>)");
   sub->add_option("--episodes", o->episodes, "run at most this many episodes")->check(CLI::NonNegativeNumber);
-  sub->add_option("--set", o->sets, "override stage.param=value or loop.budget=N (repeatable)");
+  sub->add_option("--set", o->sets, "override stage.param=value, loop.budget=N or PARAM=value (a pipeline param; repeatable)");
   sub->add_flag("--json", o->json, "print results.json on stdout");
   return {sub, [&plugins, o]() {
             std::vector<Override> overrides;

@@ -15,7 +15,7 @@ Command add_validate_command(CLI::App& app, PluginOptions& plugins) {
   };
   auto o = std::make_shared<Opts>();
   sub->add_option("files", o->files, "pipeline files")->required()->check(CLI::ExistingFile);
-  sub->add_option("--set", o->sets, "override stage.param=value or loop.budget=N");
+  sub->add_option("--set", o->sets, "override stage.param=value, loop.budget=N or PARAM=value (a pipeline param)");
   sub->add_flag("--print", o->print, "print each resolved pipeline as YAML on stdout");
   return {sub, [&plugins, o]() {
             std::vector<Override> overrides;

@@ -19,7 +19,7 @@ bool parse_overrides(const std::vector<std::string>& sets, std::vector<Override>
   for (const auto& s : sets) {
     auto eq = s.find('=');
     if (eq == std::string::npos || eq == 0) {
-      std::cerr << "error: --set " << s << ": expected stage.param=value or loop.budget=N\n";
+      std::cerr << "error: --set " << s << ": expected stage.param=value, loop.budget=N or PARAM=value\n";
       ok = false;
       continue;
     }

@@ -105,6 +105,7 @@ struct Pipeline {
   std::vector<Step> program;
   Loc program_loc;
   std::vector<SubProgram> subprograms;  ///< `subprograms:`, in order of first declaration
+  std::vector<Assignment> params;  ///< `params:` literal values that exist before the first step
   std::optional<Condition> success;  ///< result.success
   std::optional<Condition> cause;    ///< result.cause: a string value explaining a failed episode
   std::vector<std::pair<std::string, Loc>> record;  ///< result.record
@@ -117,7 +118,7 @@ struct Pipeline {
   const SubProgram* subprogram(const std::string& name) const;
 };
 
-/// `--set stage.param=value` or `--set loop.budget=N` from the command line.
+/// `--set stage.param=value`, `--set loop.budget=N` or `--set PARAM=value` from the command line.
 struct Override {
   std::string key, value;
 };
