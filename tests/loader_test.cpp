@@ -37,7 +37,10 @@ TEST(Loader, GoodPluginRegistersItsStagesWithLibraryInfo) {
 TEST(Loader, WrongAbiVersionIsRejectedBeforeAnyCall) {
   Registry reg;
   std::string e = load_error("wrong_abi", reg);
-  EXPECT_NE(e.find("plugin ABI version 42, but this core speaks version 1"), std::string::npos) << e;
+  EXPECT_NE(e.find("plugin ABI version " + std::to_string(BCSE_ABI_VERSION + 41) + ", but this core speaks version " +
+                   std::to_string(BCSE_ABI_VERSION)),
+            std::string::npos)
+      << e;
   EXPECT_TRUE(reg.types().empty());
 }
 
