@@ -4,8 +4,9 @@
 # reasoning (Record, Select, Locate, Point) finds the target in the last frame,
 # the pixel is lifted with valid depth to the action point p*, scored against
 # the target's annotated 3D box, and grasped. In simulation the reasoner is the
-# oracle (ground truth through a miss-rate and pixel-noise model), so results
-# are marked as having used ground truth. Hidden targets need event-conditioned
+# oracle (ground truth through its seeded error model in every stage, at the
+# defaults of plugins/reasoner/oracle/README.md), so results are marked as
+# having used ground truth. Hidden targets need event-conditioned
 # active perception (its stages are not in the tree yet): here they fail with
 # the reason recorded.
 bcse: 1
@@ -16,7 +17,6 @@ stages:
     plugin: robot_driver.sim
   reasoner:
     plugin: reasoner.oracle
-    params: {miss_rate: 0.0, pixel_noise: 1.0}
   lift:
     plugin: std.lift
   localization:
