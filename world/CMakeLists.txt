@@ -13,6 +13,7 @@ add_library(bcse_world SHARED
   src/scene_loader.cpp
   src/texture.cpp
   src/renderer.cpp
+  src/sensor_model.cpp
   src/physics.cpp
   src/world.cpp
   src/history.cpp

@@ -9,7 +9,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -36,39 +35,6 @@ struct RBody {
   Eigen::Affine3f Tf = Eigen::Affine3f::Identity();
   bool visible = true;
 };
-
-// Counter-based hash -> uniform in (0,1): noise does not depend on thread order.
-double uniform(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
-  std::uint64_t z = a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull ^ c * 0x94D049BB133111EBull;
-  z ^= z >> 30;
-  z *= 0xBF58476D1CE4E5B9ull;
-  z ^= z >> 27;
-  z *= 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  return (static_cast<double>(z >> 11) + 0.5) / 9007199254740992.0;
-}
-
-// Standard normal samples, drawn once (Box-Muller over the hash): a table lookup per pixel
-// instead of log/cos keeps the noise cheap and identical on every run.
-const std::array<float, 65536>& gaussian_table() {
-  static const std::array<float, 65536> t = [] {
-    std::array<float, 65536> g{};
-    for (std::size_t i = 0; i < g.size(); ++i) {
-      const double u1 = uniform(0x5eed, 0, 2 * i), u2 = uniform(0x5eed, 0, 2 * i + 1);
-      g[i] = static_cast<float>(std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2));
-    }
-    return g;
-  }();
-  return t;
-}
-
-std::uint64_t mix(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
-  std::uint64_t z = a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull ^ c * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  z *= 0xBF58476D1CE4E5B9ull;
-  z ^= z >> 29;
-  return z;
-}
 
 }  // namespace
 
@@ -259,7 +225,12 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
       break;
     }
   RTCScene top = im.top;
-  const auto& gauss = gaussian_table();
+  const bool sensor = !o.ideal && (o.depth_noise || o.depth_holes || o.sensor.depth_unit > 0);
+  IdealSurface surf;
+  if (sensor && o.depth_holes) {
+    surf.cos_view.assign(static_cast<std::size_t>(W) * H, 0.f);
+    surf.albedo.assign(static_cast<std::size_t>(W) * H, 1.f);
+  }
 
   tbb::parallel_for(tbb::blocked_range<int>(0, (H + 3) / 4), [&](const tbb::blocked_range<int>& rows) {
     for (int ty = rows.begin(); ty != rows.end(); ++ty) {
@@ -368,27 +339,30 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
               light += static_cast<float>(l.intensity) * std::max(0.f, n.dot(to / dist)) / std::max(0.25f, dist * dist);
             }
           }
-          if (o.color) {
-            const Eigen::Vector3f a = detail::albedo(g.material, pl);
+          const bool need_albedo = o.color || !surf.albedo.empty();
+          const Eigen::Vector3f a = need_albedo ? detail::albedo(g.material, pl) : Eigen::Vector3f::Zero();
+          if (o.color)
             for (int c = 0; c < 3; ++c) px[c] = static_cast<std::uint8_t>(std::clamp(255.f * a[c] * light, 0.f, 255.f));
-          }
           out.instance.at(x, y) = b.instance_id;
           out.part.at(x, y) = g.part_id;
-
-          double z = rh.ray.tfar[k];
-          const double cosv = std::abs(n.dot(d) / d.norm());
-          bool ok = z >= K.min_depth && z <= K.max_depth;
-          if (ok && o.depth_holes && cosv < o.grazing_cos) ok = false;
-          if (ok && o.depth_noise) {
-            const std::uint64_t pix = static_cast<std::uint64_t>(y) * W + x;
-            z += gauss[mix(o.seed, o.frame_index, pix) >> 48] * o.noise_k * z * z;
+          // Every hit keeps its depth here; range limits and sensor effects come after the pass.
+          out.depth.at(x, y) = rh.ray.tfar[k];
+          if (!surf.albedo.empty()) {
+            const std::size_t i = static_cast<std::size_t>(y) * W + x;
+            surf.cos_view[i] = std::abs(n.dot(d) / d.norm());
+            surf.albedo[i] = 0.2126f * a[0] + 0.7152f * a[1] + 0.0722f * a[2];
           }
-          if (ok && o.depth_step > 0) z = std::round(z / o.depth_step) * o.depth_step;
-          out.depth.at(x, y) = ok ? static_cast<float>(z) : 0.f;
         }
       }
     }
   });
+  if (sensor) {
+    apply_sensor_model(o.sensor, {o.depth_noise, o.depth_holes, o.seed, o.frame_index}, K, surf, out.depth,
+                       o.color ? &out.color : nullptr);
+  } else {
+    for (float& z : out.depth.data)
+      if (z < K.min_depth || z > K.max_depth) z = 0.f;
+  }
   return out;
 }
 

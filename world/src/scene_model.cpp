@@ -56,7 +56,7 @@ CameraIntrinsics d435i_intrinsics() {
   K.fx = K.fy = 615.0;
   K.cx = 320.0;
   K.cy = 240.0;
-  K.min_depth = 0.1;
+  K.min_depth = 0.17;  // a D435i sees from about 0.17 m at 640x480 (its Min-Z grows with resolution)
   K.max_depth = 3.0;
   return K;
 }

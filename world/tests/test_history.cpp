@@ -113,8 +113,8 @@ TEST(History, DeterministicFramesForTheSameSeed) {
   };
   const auto a = run(11), b = run(11), c = run(12);
   EXPECT_EQ(a, b);
-  EXPECT_EQ(a.first, c.first);    // colour does not depend on the noise seed
-  EXPECT_NE(a.second, c.second);  // depth noise does
+  EXPECT_NE(a.first, c.first);    // colour noise follows the seed
+  EXPECT_NE(a.second, c.second);  // and so does depth noise
 }
 
 TEST(History, MoveTakeOutAndPutIntoReachTheirOutcomes) {

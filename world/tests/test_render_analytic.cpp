@@ -14,9 +14,7 @@ Scene analytic() { return load_scene(BCSE_WORLD_TEST_DIR "/scenes/good/analytic.
 
 RenderOptions exact() {
   RenderOptions o;
-  o.depth_noise = false;
-  o.depth_holes = false;
-  o.depth_step = 0;
+  o.ideal = true;
   o.shadows = false;
   return o;
 }

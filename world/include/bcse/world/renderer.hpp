@@ -3,6 +3,7 @@
 
 #include <bcse/types.hpp>
 #include <bcse/world/scene.hpp>
+#include <bcse/world/sensor_model.hpp>
 
 #include <cstdint>
 #include <memory>
@@ -10,18 +11,16 @@
 
 namespace bcse::world {
 
-/// Depth sensor effects and what to render. Noise and holes can each be switched off.
+/// What to render and the sensor effects on it (see sensor_model.hpp for the model itself).
 struct RenderOptions {
   bool color = true;  ///< false: leave the colour image black (masks and depth only, faster)
   bool shadows = true;
-  bool depth_noise = true;
-  bool depth_holes = true;
-  /// Holes where the surface is seen at a grazing angle: |cos(view, normal)| below this.
-  double grazing_cos = 0.12;
-  /// Axial noise sigma = noise_k * z^2 (D435-like: 0.08 px subpixel, 50 mm baseline, ~385 px focal).
-  double noise_k = 0.0042;
-  /// Depth is quantised to this step (D435 depth unit 1 mm); 0 disables.
-  double depth_step = 0.001;
+  /// Exact depth and colour: no sensor effect at all, not even quantisation; only the camera's
+  /// range [min_depth, max_depth] applies. For tests and tools that need the true geometry.
+  bool ideal = false;
+  bool depth_noise = true;  ///< depth noise, flying pixels and colour noise
+  bool depth_holes = true;  ///< occlusion bands, dark, grazing and specular holes, dropouts
+  SensorModel sensor;       ///< the model's parameters (quantisation applies unless ideal)
   std::uint64_t seed = 0;         ///< noise seed
   std::uint64_t frame_index = 0;  ///< mixed into the noise, so frames differ but replay identically
 };

@@ -1,0 +1,189 @@
+// D435i-like sensor effects on ideal depth and colour. Every random draw comes from a counter-based
+// hash of (seed, frame, stream, pixel or grid node): no state, no dependence on thread order.
+#include <bcse/world/sensor_model.hpp>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace bcse::world {
+
+namespace {
+
+std::uint64_t mix(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
+  std::uint64_t z = a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull) * 0xBF58476D1CE4E5B9ull ^ c * 0x94D049BB133111EBull;
+  z ^= z >> 30;
+  z *= 0xBF58476D1CE4E5B9ull;
+  z ^= z >> 27;
+  z *= 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return z;
+}
+
+double uniform(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
+  return (static_cast<double>(mix(a, b, c) >> 11) + 0.5) / 9007199254740992.0;
+}
+
+// Standard normal samples drawn once (Box-Muller over the hash): a lookup per pixel instead of
+// log/cos keeps the noise cheap and identical on every run.
+const std::array<float, 65536>& gaussian_table() {
+  static const std::array<float, 65536> t = [] {
+    std::array<float, 65536> g{};
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      const double u1 = uniform(0x5eed, 0, 2 * i), u2 = uniform(0x5eed, 0, 2 * i + 1);
+      g[i] = static_cast<float>(std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2));
+    }
+    return g;
+  }();
+  return t;
+}
+
+// Standard normal CDF on [-6, 6] in 4096 steps (the hole field compares against it per pixel).
+float phi(float h) {
+  static const std::array<float, 4097> t = [] {
+    std::array<float, 4097> a{};
+    for (std::size_t i = 0; i < a.size(); ++i) a[i] = static_cast<float>(0.5 * std::erfc(-(-6.0 + 12.0 * i / 4096.0) / std::sqrt(2.0)));
+    return a;
+  }();
+  const float s = std::clamp((h + 6.f) * (4096.f / 12.f), 0.f, 4095.999f);
+  const int i = static_cast<int>(s);
+  return t[i] + (s - i) * (t[i + 1] - t[i]);
+}
+
+// Streams of the hash, so the fields are independent of each other.
+enum Stream : std::uint64_t { kWhite = 1, kNoiseField, kHoleField, kEdge, kFlying, kColor };
+
+// Unit-variance Gaussian field correlated over `cell` pixels: independent normals on a grid,
+// smoothstep-interpolated and renormalised by the weights' norm so the variance is 1 everywhere.
+class Field {
+ public:
+  Field(int W, int H, double cell, std::uint64_t key, std::uint64_t frame)
+      : cell_(static_cast<float>(std::max(1.0, cell))),
+        nx_(static_cast<int>(W / cell_) + 2),
+        ny_(static_cast<int>(H / cell_) + 2),
+        g_(static_cast<std::size_t>(nx_) * ny_) {
+    const auto& gauss = gaussian_table();
+    for (std::size_t i = 0; i < g_.size(); ++i) g_[i] = gauss[mix(key, frame, i) >> 48];
+  }
+  float at(int x, int y) const {
+    const float fx = x / cell_, fy = y / cell_;
+    const int i = static_cast<int>(fx), j = static_cast<int>(fy);
+    auto s = [](float t) { return t * t * (3 - 2 * t); };
+    const float sx = s(fx - i), sy = s(fy - j);
+    const float w00 = (1 - sx) * (1 - sy), w10 = sx * (1 - sy), w01 = (1 - sx) * sy, w11 = sx * sy;
+    const float* r0 = &g_[static_cast<std::size_t>(j) * nx_ + i];
+    const float* r1 = r0 + nx_;
+    const float v = w00 * r0[0] + w10 * r0[1] + w01 * r1[0] + w11 * r1[1];
+    return v / std::sqrt(w00 * w00 + w10 * w10 + w01 * w01 + w11 * w11);
+  }
+
+ private:
+  float cell_;
+  int nx_, ny_;
+  std::vector<float> g_;
+};
+
+}  // namespace
+
+void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const CameraIntrinsics& K,
+                        const IdealSurface& surf, DepthImage& depth, ColorImage* color) {
+  const int W = depth.width, H = depth.height;
+  const std::vector<float> ideal = depth.data;
+  const double fB = (m.focal_px > 0 ? m.focal_px : K.fx) * m.baseline;
+  const auto& gauss = gaussian_table();
+  const std::uint64_t seed = sw.seed, frame = sw.frame_index;
+  const Field noise_field(W, H, m.noise_cell, mix(seed, kNoiseField, 0), frame);
+  const Field hole_field(W, H, m.hole_cell, mix(seed, kHoleField, 0), frame);
+  const double a_white = std::sqrt(std::clamp(1.0 - m.noise_correlation, 0.0, 1.0));
+  const double a_corr = std::sqrt(std::clamp(m.noise_correlation, 0.0, 1.0));
+  const bool have_surface = surf.cos_view.size() == ideal.size() && surf.albedo.size() == ideal.size();
+
+  // Stereo occlusion, row by row from the right: a point lands at x_r = x - fB/z in the right
+  // imager; it is hidden there when a point to its right lands further left (a nearer surface).
+  std::vector<std::uint8_t> occluded(ideal.size(), 0);
+  if (sw.holes && m.occlusion && fB > 0) {
+    tbb::parallel_for(0, H, [&](int y) {
+      double min_xr = std::numeric_limits<double>::infinity();
+      for (int x = W - 1; x >= 0; --x) {
+        const float z = ideal[static_cast<std::size_t>(y) * W + x];
+        if (!(z > 0)) continue;
+        const double xr = x - fB / z;
+        if (min_xr < xr - 0.25) occluded[static_cast<std::size_t>(y) * W + x] = 1;
+        min_xr = std::min(min_xr, xr);
+      }
+      const int grow = static_cast<int>(std::lround(m.occlusion_margin));
+      if (grow > 0) {
+        std::uint8_t* row = &occluded[static_cast<std::size_t>(y) * W];
+        std::vector<std::uint8_t> band(row, row + W);
+        for (int x = 0; x < W; ++x)
+          if (band[static_cast<std::size_t>(x)])
+            for (int k = std::max(0, x - grow); k <= std::min(W - 1, x + grow); ++k) row[k] = 1;
+      }
+    });
+  }
+
+  tbb::parallel_for(tbb::blocked_range<int>(0, H, 8), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y != rows.end(); ++y)
+      for (int x = 0; x < W; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y) * W + x;
+        double z = ideal[i];
+        if (!(z > 0)) continue;
+        bool valid = !occluded[i];
+        // The neighbour across the largest depth jump (a silhouette against nothing counts too).
+        double partner = 0, worst = 0;
+        bool edge = false;
+        auto look = [&](int nx, int ny) {
+          if (nx < 0 || ny < 0 || nx >= W || ny >= H) return;
+          const float zn = ideal[static_cast<std::size_t>(ny) * W + nx];
+          const double jump = zn > 0 ? std::abs(zn - z) : std::numeric_limits<double>::infinity();
+          if (jump > m.edge_jump * std::min<double>(z, zn > 0 ? zn : z) && jump > worst) {
+            worst = jump, edge = true;
+            partner = zn;
+          }
+        };
+        look(x - 1, y), look(x + 1, y), look(x, y - 1), look(x, y + 1);
+        if (valid && sw.holes) {
+          double keep = 1.0 - m.dropout;
+          if (have_surface) {
+            const double c = surf.cos_view[i], lum = surf.albedo[i];
+            if (lum < m.dark_albedo) keep *= 1.0 - m.dark_hole * (m.dark_albedo - lum) / m.dark_albedo;
+            if (c < m.grazing_cos) keep = 0;
+            else if (c < m.grazing_soft_cos) keep *= (c - m.grazing_cos) / (m.grazing_soft_cos - m.grazing_cos);
+            if (c > m.specular_cos) keep *= 1.0 - m.specular_hole;
+          }
+          if (keep <= 0 || phi(hole_field.at(x, y)) < 1.0 - keep) valid = false;
+          if (valid && edge && uniform(seed ^ kEdge, frame, i) < m.edge_invalid) valid = false;
+        }
+        if (!valid) {
+          depth.data[i] = 0.f;
+          continue;
+        }
+        if (sw.noise) {
+          if (edge && partner > 0 && uniform(seed ^ kFlying, frame, i) < m.flying)
+            z += (0.15 + 0.7 * uniform(seed ^ kFlying, frame + 0x9e37, i)) * (partner - z);
+          const double e = m.sigma_d * (a_white * gauss[mix(seed ^ kWhite, frame, i) >> 48] + a_corr * noise_field.at(x, y));
+          const double d = fB / z + e;
+          z = d > 0 ? fB / d : 0;
+        }
+        if (z < K.min_depth || z > K.max_depth) z = 0;
+        if (z > 0 && m.depth_unit > 0) z = std::round(z / m.depth_unit) * m.depth_unit;
+        depth.data[i] = static_cast<float>(z);
+      }
+  });
+
+  if (color && sw.noise && m.color_sigma > 0) {
+    const float s = static_cast<float>(m.color_sigma);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, color->data.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t k = r.begin(); k != r.end(); ++k) {
+        const float v = color->data[k] + s * gauss[mix(seed ^ kColor, frame, k) >> 48];
+        color->data[k] = static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+      }
+    });
+  }
+}
+
+}  // namespace bcse::world
