@@ -54,8 +54,10 @@ float phi(float h) {
   return t[i] + (s - i) * (t[i + 1] - t[i]);
 }
 
+double bits24(std::uint64_t h, int shift) { return static_cast<double>((h >> shift) & 0xFFFFFF) * 0x1.0p-24; }
+
 // Streams of the hash, so the fields are independent of each other.
-enum Stream : std::uint64_t { kWhite = 1, kNoiseField, kHoleField, kEdge, kFlying, kColor };
+enum Stream : std::uint64_t { kWhite = 1, kNoiseField, kHoleField, kFlying, kColor };
 
 // Unit-variance Gaussian field correlated over `cell` pixels: independent normals on a grid,
 // smoothstep-interpolated and renormalised by the weights' norm so the variance is 1 everywhere.
@@ -133,6 +135,8 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
         double z = ideal[i];
         if (!(z > 0)) continue;
         bool valid = !occluded[i];
+        // One hash per pixel: its top 16 bits pick the white noise, two 24-bit fields the edge draws.
+        const std::uint64_t h = mix(seed ^ kWhite, frame, i);
         // The neighbour across the largest depth jump (a silhouette against nothing counts too).
         double partner = 0, worst = 0;
         bool edge = false;
@@ -156,16 +160,16 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
             if (c > m.specular_cos) keep *= 1.0 - m.specular_hole;
           }
           if (keep <= 0 || phi(hole_field.at(x, y)) < 1.0 - keep) valid = false;
-          if (valid && edge && uniform(seed ^ kEdge, frame, i) < m.edge_invalid) valid = false;
+          if (valid && edge && bits24(h, 24) < m.edge_invalid) valid = false;
         }
         if (!valid) {
           depth.data[i] = 0.f;
           continue;
         }
         if (sw.noise) {
-          if (edge && partner > 0 && uniform(seed ^ kFlying, frame, i) < m.flying)
-            z += (0.15 + 0.7 * uniform(seed ^ kFlying, frame + 0x9e37, i)) * (partner - z);
-          const double e = m.sigma_d * (a_white * gauss[mix(seed ^ kWhite, frame, i) >> 48] + a_corr * noise_field.at(x, y));
+          if (edge && partner > 0 && bits24(h, 0) < m.flying)
+            z += (0.15 + 0.7 * uniform(seed ^ kFlying, frame, i)) * (partner - z);
+          const double e = m.sigma_d * (a_white * gauss[h >> 48] + a_corr * noise_field.at(x, y));
           const double d = fB / z + e;
           z = d > 0 ? fB / d : 0;
         }
@@ -177,10 +181,15 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
 
   if (color && sw.noise && m.color_sigma > 0) {
     const float s = static_cast<float>(m.color_sigma);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, color->data.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t k = r.begin(); k != r.end(); ++k) {
-        const float v = color->data[k] + s * gauss[mix(seed ^ kColor, frame, k) >> 48];
-        color->data[k] = static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, color->data.size() / 3, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+      // One hash per pixel gives the three channels' samples.
+      for (std::size_t px = r.begin(); px != r.end(); ++px) {
+        const std::uint64_t h = mix(seed ^ kColor, frame, px);
+        for (std::size_t c = 0; c < 3; ++c) {
+          std::uint8_t& v = color->data[3 * px + c];
+          const float f = v + s * gauss[(h >> (16 * c)) & 0xFFFF];
+          v = static_cast<std::uint8_t>(std::clamp(f, 0.f, 255.f) + 0.5f);
+        }
       }
     });
   }
