@@ -1,40 +1,96 @@
-// The integration kernel: one voxel row at a time, branch-free so the compiler
-// vectorises it (an AVX2 clone is picked at load time where the CPU has it).
+// The integration kernel: one voxel row at a time. An AVX2 path does eight
+// voxels per step (the depth lookup is a gather); the scalar path serves the
+// row ends and CPUs without AVX2.
 #include "tsdf_kernel.hpp"
 
+#include <immintrin.h>
+
 #include <algorithm>
+#include <cstring>
 
 namespace bcse::mapping {
+namespace {
 
-__attribute__((target_clones("avx2", "default"))) void integrate_row(const RowArgs& a, int x0, int x1,
-                                                                      float* __restrict sdf,
-                                                                      float* __restrict weight,
-                                                                      std::uint8_t* __restrict state) {
-  const float* __restrict depth = a.depth;
+inline void scalar_range(const RowArgs& a, int x0, int x1, float* sdf, float* weight, std::uint8_t* state) {
   for (int x = x0; x <= x1; ++x) {
     const float fx = static_cast<float>(x);
     const float X = a.ax + fx * a.bx, Y = a.ay + fx * a.by, Z = a.az + fx * a.bz;
     const float iz = 1.0f / Z;
-    int u = static_cast<int>(a.fx * X * iz + a.cx + 0.5f);
-    int v = static_cast<int>(a.fy * Y * iz + a.cy + 0.5f);
-    u = std::clamp(u, 0, a.width - 1);
-    v = std::clamp(v, 0, a.height - 1);
-    const float d = depth[v * a.width + u];
+    const int u = std::clamp(static_cast<int>(a.fx * X * iz + (a.cx + 0.5f)), 0, a.width - 1);
+    const int v = std::clamp(static_cast<int>(a.fy * Y * iz + (a.cy + 0.5f)), 0, a.height - 1);
+    const float d = a.depth[v * a.width + u];
     const float s = d - Z;
-    const bool update = d > 0.0f && s >= -a.trunc;
+    if (!(d > 0.0f && s >= -a.trunc)) continue;
     const float t = std::min(s, a.trunc);
-    const float w0 = weight[x], s0 = sdf[x];
-    const float wn = std::min(w0 + 1.0f, a.max_weight);
-    const float sn = (s0 * w0 + t) / (w0 + 1.0f);
-    const float s1 = update ? sn : s0;
-    const float w1 = update ? wn : w0;
+    const float w0 = weight[x];
+    const float s1 = (sdf[x] * w0 + t) / (w0 + 1.0f);
     sdf[x] = s1;
-    weight[x] = w1;
-    const bool seen = w1 > 0.0f;
-    const std::uint8_t free = seen && s1 > a.band;
-    const std::uint8_t occ = seen && s1 <= a.band && s1 >= -a.band;
-    state[x] = static_cast<std::uint8_t>(free | (occ << 1));  // Cell: Unknown 0, Free 1, Occupied 2
+    weight[x] = std::min(w0 + 1.0f, a.max_weight);
+    state[x] = s1 > a.band ? kStateFree : s1 >= -a.band ? kStateOccupied : kStateNegative;
   }
+}
+
+__attribute__((target("avx2,fma"))) void avx2_range(const RowArgs& a, int x0, int x1, float* sdf, float* weight,
+                                                     std::uint8_t* state) {
+  const __m256 lane = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256 ax = _mm256_set1_ps(a.ax), ay = _mm256_set1_ps(a.ay), az = _mm256_set1_ps(a.az);
+  const __m256 bx = _mm256_set1_ps(a.bx), by = _mm256_set1_ps(a.by), bz = _mm256_set1_ps(a.bz);
+  const __m256 fx = _mm256_set1_ps(a.fx), fy = _mm256_set1_ps(a.fy);
+  const __m256 cx = _mm256_set1_ps(a.cx + 0.5f), cy = _mm256_set1_ps(a.cy + 0.5f);
+  const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();
+  const __m256 trunc = _mm256_set1_ps(a.trunc), ntrunc = _mm256_set1_ps(-a.trunc);
+  const __m256 band = _mm256_set1_ps(a.band), nband = _mm256_set1_ps(-a.band);
+  const __m256 maxw = _mm256_set1_ps(a.max_weight);
+  const __m256i umax = _mm256_set1_epi32(a.width - 1), vmax = _mm256_set1_epi32(a.height - 1);
+  const __m256i izero = _mm256_setzero_si256(), width = _mm256_set1_epi32(a.width);
+  const __m256i c_free = _mm256_set1_epi32(kStateFree), c_occ = _mm256_set1_epi32(kStateOccupied),
+                c_neg = _mm256_set1_epi32(kStateNegative);
+  int x = x0;
+  for (; x + 7 <= x1; x += 8) {
+    const __m256 xs = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(x)), lane);
+    const __m256 X = _mm256_fmadd_ps(xs, bx, ax), Y = _mm256_fmadd_ps(xs, by, ay), Z = _mm256_fmadd_ps(xs, bz, az);
+    const __m256 iz = _mm256_div_ps(one, Z);
+    __m256i u = _mm256_cvttps_epi32(_mm256_fmadd_ps(_mm256_mul_ps(fx, X), iz, cx));
+    __m256i v = _mm256_cvttps_epi32(_mm256_fmadd_ps(_mm256_mul_ps(fy, Y), iz, cy));
+    u = _mm256_min_epi32(_mm256_max_epi32(u, izero), umax);
+    v = _mm256_min_epi32(_mm256_max_epi32(v, izero), vmax);
+    const __m256i idx = _mm256_add_epi32(_mm256_mullo_epi32(v, width), u);
+    const __m256 d = _mm256_i32gather_ps(a.depth, idx, 4);
+    const __m256 s = _mm256_sub_ps(d, Z);
+    const __m256 upd = _mm256_and_ps(_mm256_cmp_ps(d, zero, _CMP_GT_OQ), _mm256_cmp_ps(s, ntrunc, _CMP_GE_OQ));
+    if (_mm256_testz_ps(upd, upd)) continue;  // nothing in these eight (behind the surface or no depth)
+    const __m256 t = _mm256_min_ps(s, trunc);
+    const __m256 w0 = _mm256_loadu_ps(weight + x), s0 = _mm256_loadu_ps(sdf + x);
+    const __m256 w0p = _mm256_add_ps(w0, one);
+    const __m256 sn = _mm256_div_ps(_mm256_fmadd_ps(s0, w0, t), w0p);
+    const __m256 s1 = _mm256_blendv_ps(s0, sn, upd);
+    _mm256_storeu_ps(sdf + x, s1);
+    _mm256_storeu_ps(weight + x, _mm256_blendv_ps(w0, _mm256_min_ps(w0p, maxw), upd));
+    // New state codes where updated; untouched lanes keep theirs.
+    const __m256 is_free = _mm256_cmp_ps(s1, band, _CMP_GT_OQ);
+    const __m256 is_occ = _mm256_andnot_ps(is_free, _mm256_cmp_ps(s1, nband, _CMP_GE_OQ));
+    __m256i code = _mm256_blendv_epi8(c_neg, c_occ, _mm256_castps_si256(is_occ));
+    code = _mm256_blendv_epi8(code, c_free, _mm256_castps_si256(is_free));
+    alignas(32) std::int32_t c[8], m[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(c), code);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(m), _mm256_castps_si256(upd));
+    for (int k = 0; k < 8; ++k)
+      if (m[k]) state[x + k] = static_cast<std::uint8_t>(c[k]);
+  }
+  scalar_range(a, x, x1, sdf, weight, state);
+}
+
+bool have_avx2() {
+  static const bool yes = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return yes;
+}
+}  // namespace
+
+void integrate_row(const RowArgs& a, int x0, int x1, float* sdf, float* weight, std::uint8_t* state) {
+  if (have_avx2())
+    avx2_range(a, x0, x1, sdf, weight, state);
+  else
+    scalar_range(a, x0, x1, sdf, weight, state);
 }
 
 }  // namespace bcse::mapping

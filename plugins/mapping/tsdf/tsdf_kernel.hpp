@@ -5,6 +5,10 @@
 
 namespace bcse::mapping {
 
+// Stored state codes: the Cell values, plus "observed, more than one voxel behind
+// a surface", which reads as Cell::Unknown but lets rendering find back faces.
+constexpr std::uint8_t kStateUnknown = 0, kStateFree = 1, kStateOccupied = 2, kStateNegative = 3;
+
 /// Voxel x of the row sits at camera-frame point (ax, ay, az) + x (bx, by, bz).
 struct RowArgs {
   float ax, ay, az, bx, by, bz;
@@ -14,6 +18,7 @@ struct RowArgs {
   float trunc, max_weight, band;
 };
 
+/// Updates voxels x0..x1 (inclusive) of one row.
 void integrate_row(const RowArgs& a, int x0, int x1, float* sdf, float* weight, std::uint8_t* state);
 
 }  // namespace bcse::mapping

@@ -46,6 +46,8 @@ TsdfVolume::TsdfVolume(const VoxelLattice& lattice, double truncation, double ma
   bn_[1] = (lat_.ny + kBrick - 1) / kBrick;
   bn_[2] = (lat_.nz + kBrick - 1) / kBrick;
   brick_.assign(static_cast<std::size_t>(bn_[0]) * bn_[1] * bn_[2], kHasUnknown);
+  span_lo_.assign(static_cast<std::size_t>(lat_.ny) * lat_.nz, 0);
+  span_hi_.assign(span_lo_.size(), -1);
 }
 
 void TsdfVolume::integrate(const DepthImage& depth, const CameraIntrinsics& k, const Pose& T_base_camera,
@@ -68,6 +70,7 @@ void TsdfVolume::integrate(const DepthImage& depth, const CameraIntrinsics& k, c
     dmax = ok ? std::max(dmax, z) : dmax;
   }
   if (dmax == 0) return;
+  std::fill(span_hi_.begin(), span_hi_.end(), -1);
 
   const Pose T_cb = T_base_camera.inverse();
   const Eigen::Matrix3d R = T_cb.linear();
@@ -95,6 +98,8 @@ void TsdfVolume::integrate(const DepthImage& depth, const CameraIntrinsics& k, c
       keep_nonneg(k.fy * a.y() + (k.cy + 0.5) * a.z(), k.fy * bx.y() + (k.cy + 0.5) * bx.z(), lo, hi);
       keep_nonneg((H - 0.5 - k.cy) * a.z() - k.fy * a.y(), (H - 0.5 - k.cy) * bx.z() - k.fy * bx.y(), lo, hi);
       const int x0 = static_cast<int>(std::ceil(lo)), x1 = static_cast<int>(std::floor(hi));
+      span_lo_[static_cast<std::size_t>(row)] = x0;
+      span_hi_[static_cast<std::size_t>(row)] = x1;
       if (x0 > x1) continue;
       RowArgs args = base;
       args.ax = float(a.x()), args.ay = float(a.y()), args.az = float(a.z());
@@ -110,19 +115,24 @@ void TsdfVolume::summarise_bricks() {
   tbb::parallel_for(tbb::blocked_range<int>(0, nbz * nby), [&](const tbb::blocked_range<int>& r) {
     for (int bzy = r.begin(); bzy != r.end(); ++bzy) {
       const int by = bzy % nby, bz = bzy / nby;
+      const int y0 = by * kBrick, y1 = std::min(lat_.ny, y0 + kBrick), z0 = bz * kBrick, z1 = std::min(lat_.nz, z0 + kBrick);
       for (int bxi = 0; bxi < nbx; ++bxi) {
-        std::uint8_t bits = 0;
         const int x0 = bxi * kBrick, x1 = std::min(lat_.nx, x0 + kBrick);
-        for (int z = bz * kBrick; z < std::min(lat_.nz, (bz + 1) * kBrick); ++z)
-          for (int y = by * kBrick; y < std::min(lat_.ny, (by + 1) * kBrick); ++y) {
-            const std::size_t off = static_cast<std::size_t>(lat_.index(0, y, z));
-            for (int x = x0; x < x1; ++x) {
-              const std::uint8_t s = state_[off + x];
-              bits |= static_cast<std::uint8_t>(1u << s);
-              bits |= (s == 0 && weight_[off + x] > 0 && sdf_[off + x] < -band_) ? kHasNegative : 0;
-            }
+        // Only bricks the last frame touched can have changed.
+        bool touched = false;
+        for (int z = z0; z < z1 && !touched; ++z)
+          for (int y = y0; y < y1 && !touched; ++y) {
+            const std::size_t row = static_cast<std::size_t>(z) * lat_.ny + y;
+            touched = span_lo_[row] < x1 && span_hi_[row] >= x0 && span_lo_[row] <= span_hi_[row];
           }
-        brick_[(static_cast<std::size_t>(bz) * nby + by) * nbx + bxi] = bits;
+        if (!touched) continue;
+        unsigned bits = 0;
+        for (int z = z0; z < z1; ++z)
+          for (int y = y0; y < y1; ++y) {
+            const std::uint8_t* st = state_.data() + lat_.index(0, y, z);
+            for (int x = x0; x < x1; ++x) bits |= 1u << st[x];
+          }
+        brick_[(static_cast<std::size_t>(bz) * nby + by) * nbx + bxi] = static_cast<std::uint8_t>(bits);
       }
     }
   });
@@ -151,9 +161,8 @@ Map::Ray TsdfVolume::cast(const Vec3& o, const Vec3& dir, double max_range) cons
   const int n[3] = {lat_.nx, lat_.ny, lat_.nz};
   traverse(o, dir, lat_.origin, bs, bn_, 0.0, max_range, [&](int bx, int by, int bz, double tb0, double tb1) {
     const std::uint8_t bits = brick_[(static_cast<std::size_t>(bz) * bn_[1] + by) * bn_[0] + bx];
-    const std::uint8_t states = bits & (kHasUnknown | kHasFree | kHasOccupied);
-    if (states == kHasFree) return true;
-    if (states == kHasUnknown) {
+    if (bits == kHasFree) return true;
+    if (!(bits & (kHasFree | kHasOccupied))) {  // unknown or behind surfaces: all unknown
       out.unknown_length += tb1 - tb0;
       return true;
     }
@@ -161,7 +170,7 @@ Map::Ray TsdfVolume::cast(const Vec3& o, const Vec3& dir, double max_range) cons
     const int m[3] = {std::min(kBrick, n[0] - base[0]), std::min(kBrick, n[1] - base[1]), std::min(kBrick, n[2] - base[2])};
     const Vec3 sub = lat_.origin + s * Vec3(base[0], base[1], base[2]);
     return traverse(o, dir, sub, s, m, tb0, tb1, [&](int x, int y, int z, double t0, double t1) {
-      const auto st = static_cast<Cell>(state_[static_cast<std::size_t>(lat_.index(base[0] + x, base[1] + y, base[2] + z))]);
+      const Cell st = state(lat_.index(base[0] + x, base[1] + y, base[2] + z));
       if (st == Cell::Occupied) {
         out.hit = t0;
         return false;
@@ -308,16 +317,16 @@ VoxelGrid TsdfVolume::grid() const {
   g.cells.resize(state_.size());
   g.sdf.resize(state_.size());
   for (std::size_t i = 0; i < state_.size(); ++i) {
-    g.cells[i] = static_cast<Cell>(state_[i]);
+    g.cells[i] = state(static_cast<std::int64_t>(i));
     g.sdf[i] = weight_[i] > 0 ? sdf_[i] : kNaN;
   }
   return g;
 }
 
 std::array<std::size_t, 3> TsdfVolume::count_states() const {
-  std::array<std::size_t, 3> c{0, 0, 0};
+  std::array<std::size_t, 4> c{0, 0, 0, 0};
   for (const std::uint8_t s : state_) ++c[s];
-  return c;
+  return {c[0] + c[3], c[1], c[2]};
 }
 
 }  // namespace bcse::mapping

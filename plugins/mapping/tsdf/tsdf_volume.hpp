@@ -26,7 +26,10 @@ class TsdfVolume {
 
   const VoxelLattice& lattice() const { return lat_; }
   double truncation() const { return trunc_; }
-  Cell state(std::int64_t i) const { return static_cast<Cell>(state_[static_cast<std::size_t>(i)]); }
+  Cell state(std::int64_t i) const {
+    const std::uint8_t s = state_[static_cast<std::size_t>(i)];
+    return s == 3 ? Cell::Unknown : static_cast<Cell>(s);  // 3: observed behind a surface
+  }
   float sdf(std::int64_t i) const { return sdf_[static_cast<std::size_t>(i)]; }
   float weight(std::int64_t i) const { return weight_[static_cast<std::size_t>(i)]; }
   /// Signed distance at p: trilinear where the 8 neighbours are observed, else
@@ -57,7 +60,8 @@ class TsdfVolume {
   VoxelLattice lat_;
   float trunc_, max_weight_, band_;
   std::vector<float> sdf_, weight_;
-  std::vector<std::uint8_t> state_;
+  std::vector<std::uint8_t> state_;  ///< Cell codes, and 3 for observed sdf < -one voxel
+  std::vector<int> span_lo_, span_hi_;  ///< per row (y, z): voxels the last frame updated
   int bn_[3] = {0, 0, 0};
   std::vector<std::uint8_t> brick_;
 };
