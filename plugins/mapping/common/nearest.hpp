@@ -4,6 +4,7 @@
 
 #include <bcse/types.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -47,10 +48,11 @@ class PointHash {
   std::unordered_map<std::int64_t, std::vector<std::uint32_t>> grid_;
 };
 
-/// Mean over `a` of the distance to the nearest point of `b`.
-inline double mean_nearest(const std::vector<Vec3>& a, const PointHash& b) {
+/// Mean over `a` of the distance to the nearest point of `b`, each capped at
+/// `cap` (points with nothing of `b` near them count as `cap`).
+inline double mean_nearest(const std::vector<Vec3>& a, const PointHash& b, double cap) {
   double sum = 0;
-  for (const auto& p : a) sum += b.nearest(p);
+  for (const auto& p : a) sum += std::min(b.nearest(p), cap);
   return a.empty() ? 0.0 : sum / double(a.size());
 }
 

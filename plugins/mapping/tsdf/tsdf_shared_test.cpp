@@ -51,7 +51,8 @@ TEST(TsdfShared, SurfaceOfFiftyRealFramesMatchesOpen3dWithinOneVoxel) {
   ASSERT_GT(ref.size(), 300000u);
   ASSERT_GT(ours.size(), 0.8 * ref.size());
   const PointHash h_ref(ref, 0.012), h_ours(ours, 0.012);
-  const double acc = mean_nearest(ours, h_ref), comp = mean_nearest(ref, h_ours);
+  // Distances capped at 3 cm (the truncation): a stray point counts, but not without bound.
+  const double acc = mean_nearest(ours, h_ref, 0.03), comp = mean_nearest(ref, h_ours, 0.03);
   const double chamfer = 0.5 * (acc + comp);
   std::printf("ours %zu points, reference %zu; accuracy %.2f mm, completeness %.2f mm, Chamfer %.2f mm\n",
               ours.size(), ref.size(), 1e3 * acc, 1e3 * comp, 1e3 * chamfer);
