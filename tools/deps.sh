@@ -13,6 +13,8 @@ PKGS=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # simulated world and robot
   libembree-dev libtbb-dev libbullet-dev liburdfdom-dev liborocos-kdl-dev libassimp-dev
+  # mapping backends
+  liboctomap-dev
   # MLLM client
   libcpp-httplib-dev
 )
