@@ -15,7 +15,8 @@ add_library(bcse_robot SHARED
   src/collision_checker.cpp
   src/joint_planner.cpp
   src/safe_arm.cpp
-  src/grasp_simulator.cpp)
+  src/grasp_simulator.cpp
+  src/observation_pose.cpp)
 add_library(BeyondCSe::robot ALIAS bcse_robot)
 target_include_directories(bcse_robot PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -37,3 +38,8 @@ endif()
 
 # Installed beside libbcse_core: the bcse CLI and the plugins that use it load it from there.
 install(TARGETS bcse_robot LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+# Scene solvability checks (needs the world too).
+if(TARGET bcse_world)
+  add_subdirectory(reach)
+endif()

@@ -31,3 +31,19 @@ add_test(NAME sdk.OutOfTreePluginBuildsLoadsAndRuns
           -DWORK_DIR=${CMAKE_BINARY_DIR}/sdk-test -DGENERATOR=${CMAKE_GENERATOR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree.cmake)
 set_tests_properties(sdk.OutOfTreePluginBuildsLoadsAndRuns PROPERTIES LABELS "slow;sdk" TIMEOUT 600)
+
+# The main job on scenes/visible through the CLI (about a minute or two: label slow).
+if(TARGET bcse AND TARGET bcse_robot_sim)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_executable(main_job_slow_test main_job_visible_test.cpp)
+  target_link_libraries(main_job_slow_test PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+  add_dependencies(main_job_slow_test bcse bcse_robot_sim)
+  foreach(p bcse_std bcse_reasoner_oracle bcse_metric bcse_grasp_topdown)
+    if(TARGET ${p})
+      add_dependencies(main_job_slow_test ${p})
+    endif()
+  endforeach()
+  target_compile_definitions(main_job_slow_test PRIVATE BCSE_BIN="${CMAKE_BINARY_DIR}/bin/bcse"
+    BCSE_PROJECT_PIPELINES="${PROJECT_SOURCE_DIR}/pipelines" BCSE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+  gtest_discover_tests(main_job_slow_test PROPERTIES LABELS slow TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+endif()

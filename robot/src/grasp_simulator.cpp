@@ -80,6 +80,7 @@ struct Sim {
 
 struct SceneBody {
   std::string name;
+  std::vector<std::string> part_names;  ///< per compound child
   btRigidBody* body = nullptr;
   bool dynamic = false;
   btTransform T_body_com;  ///< principal frame (centre of mass) in the body frame
@@ -90,6 +91,7 @@ SceneBody add_scene_body(Sim& sim, const PhysicsBody& b) {
   if (b.parts.empty()) throw std::invalid_argument("physics body '" + b.name + "' has no shapes");
   SceneBody out;
   out.name = b.name;
+  for (const auto& p : b.parts) out.part_names.push_back(p.name);
   out.dynamic = b.mass > 0;
   out.T_body_com.setIdentity();
   btCollisionShape* shape = nullptr;
@@ -130,6 +132,22 @@ bool touching(btDispatcher& d, const btCollisionObject* a, const btCollisionObje
       if (m->getContactPoint(k).getDistance() < btScalar(0.002)) return true;
   }
   return false;
+}
+
+/// Contact points of `finger` on `body` per child shape (part) of the body.
+void count_part_contacts(btDispatcher& d, const btCollisionObject* finger, const btCollisionObject* body,
+                         std::vector<int>& per_part) {
+  for (int i = 0; i < d.getNumManifolds(); ++i) {
+    const btPersistentManifold* m = d.getManifoldByIndexInternal(i);
+    const bool body_first = m->getBody0() == body && m->getBody1() == finger;
+    if (!body_first && !(m->getBody0() == finger && m->getBody1() == body)) continue;
+    for (int k = 0; k < m->getNumContacts(); ++k) {
+      const btManifoldPoint& pt = m->getContactPoint(k);
+      if (pt.getDistance() >= btScalar(0.002)) continue;
+      const int child = body_first ? pt.m_index0 : pt.m_index1;
+      if (child >= 0 && child < static_cast<int>(per_part.size())) ++per_part[static_cast<size_t>(child)];
+    }
+  }
 }
 
 Pose noisy(const Pose& T, const GraspSimOptions& o) {
@@ -268,8 +286,9 @@ GraspOutcome simulate_grasp(const std::vector<PhysicsBody>& bodies, const std::s
     if (still * o.time_step > 0.1) break;
   }
 
-  // 4. lift straight up, 5. hold
-  const int n_lift = steps_for(o.lift_height / o.lift_speed);
+  // 4. lift straight up, 5. hold (only when the arm's lift really runs)
+  const int n_lift = o.lift ? steps_for(o.lift_height / o.lift_speed) : 0;
+  out.lift_ran = o.lift;
   Pose T_up = T_grasp;
   for (int i = 1; i <= n_lift; ++i) {
     T_up = T_grasp;
@@ -277,14 +296,15 @@ GraspOutcome simulate_grasp(const std::vector<PhysicsBody>& bodies, const std::s
     set_palm(T_up);
     step();
   }
-  for (int i = 0, n = steps_for(o.hold_time); i < n; ++i) {
+  for (int i = 0, n = o.lift ? steps_for(o.hold_time) : 0; i < n; ++i) {
     set_palm(T_up);
     step();
   }
 
   // Outcome
   out.final_opening = sliders[0]->getLinearPos() + sliders[1]->getLinearPos();
-  double best_lift = 0;
+  double best_lift = 0, held_lift = 0;
+  const SceneBody* held_scene = nullptr;
   for (auto& s : scene) {
     if (!s.dynamic) continue;
     const Pose T_body = from_bt(s.body->getCenterOfMassTransform() * s.T_body_com.inverse());
@@ -292,9 +312,37 @@ GraspOutcome simulate_grasp(const std::vector<PhysicsBody>& bodies, const std::s
     const double lift = s.body->getCenterOfMassPosition().z() - s.start_z;
     const bool held = touching(sim.dispatcher, fingers[0], s.body) && touching(sim.dispatcher, fingers[1], s.body);
     if (target_it != scene.end() && &s == &*target_it) out.target_lift = lift;
-    if (held && lift >= o.min_lift && lift > best_lift) {
+    if (held && (out.held_body.empty() || lift > held_lift)) {
+      held_lift = lift;
+      out.held_body = s.name;
+      held_scene = &s;
+    }
+    if (o.lift && held && lift >= o.min_lift && lift > best_lift) {
       best_lift = lift;
       out.lifted_body = s.name;
+    }
+  }
+  if (held_scene) {
+    // The part in the fingers: contact points per part, parts both fingers touch first.
+    const size_t n = held_scene->part_names.size();
+    std::vector<int> left(n, 0), right(n, 0);
+    count_part_contacts(sim.dispatcher, fingers[0], held_scene->body, left);
+    count_part_contacts(sim.dispatcher, fingers[1], held_scene->body, right);
+    std::map<std::string, std::pair<int, int>> score;  // part -> (fingers touching, contact points)
+    std::map<std::string, std::pair<bool, bool>> by;
+    for (size_t k = 0; k < n; ++k) {
+      const std::string& name = held_scene->part_names[k];
+      by[name].first |= left[k] > 0;
+      by[name].second |= right[k] > 0;
+      score[name].second += left[k] + right[k];
+    }
+    std::pair<int, int> best{0, 0};
+    for (auto& [name, sc] : score) {
+      sc.first = int(by[name].first) + int(by[name].second);
+      if (sc > best) {
+        best = sc;
+        out.held_part = name;
+      }
     }
   }
   out.lifted_height = best_lift;
@@ -304,6 +352,9 @@ GraspOutcome simulate_grasp(const std::vector<PhysicsBody>& bodies, const std::s
     out.reason = "'" + out.lifted_body + "' held and lifted " + fmt(best_lift) + " m";
   } else if (!out.lifted_body.empty()) {
     out.reason = "lifted '" + out.lifted_body + "' instead of the target '" + target + "'";
+  } else if (!o.lift) {
+    out.reason = out.held_body.empty() ? "closed without a lift; nothing between the fingers"
+                                       : "closed on '" + out.held_body + "' without a lift (the lift did not run)";
   } else if (closed_fully && !out.target_touched) {
     out.reason = "fingers closed on air: nothing between the fingers";
   } else if (out.target_touched) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 using namespace bcse;
@@ -84,6 +85,36 @@ TEST(RobotGrasp, SideGraspOnTheMugHandleLiftsTheMug) {
   const auto out = simulate_grasp({table(), mug()}, "mug", g, kGripper, o);
   EXPECT_TRUE(out.success) << out.reason;
   EXPECT_EQ(out.lifted_body, "mug");
+  // The fingers are on the handle, not the body beside it.
+  EXPECT_EQ(out.held_part.rfind("handle", 0), 0u) << out.held_part;
+}
+
+TEST(RobotGrasp, TopDownGraspAcrossTheMugBodyHoldsTheBody) {
+  // Closing along y, the handle (on +x) is outside the jaws: the fingers touch the body only,
+  // although the handle's top arm is as near the grasp centre as the body's wall.
+  const auto out = simulate_grasp({table(), mug()}, "mug", top_down({0.5, 0, 0.07}, 0.1), kGripper);
+  ASSERT_TRUE(out.success) << out.reason;
+  EXPECT_EQ(out.held_body, "mug");
+  EXPECT_EQ(out.held_part, "body");
+}
+
+TEST(RobotGrasp, WithoutTheLiftNothingRisesAndNothingCountsAsLifted) {
+  // The arm's lift was refused after the fingers closed: the box stays on the table, held.
+  GraspSimOptions o;
+  o.lift = false;
+  const auto out = simulate_grasp({table(), box(0.3, 0.6)}, "box", top_down({0.5, 0, 0.035}, 0.08), kGripper, o);
+  EXPECT_FALSE(out.success);
+  EXPECT_FALSE(out.lift_ran);
+  EXPECT_TRUE(out.lifted_body.empty());
+  EXPECT_EQ(out.held_body, "box");
+  EXPECT_LT(std::abs(out.target_lift), 0.01);
+  ASSERT_EQ(out.final_poses.size(), 1u);
+  EXPECT_NEAR(out.final_poses[0].second.translation().z(), 0.03, 0.01);
+  EXPECT_NE(out.reason.find("without a lift"), std::string::npos) << out.reason;
+  // The same grasp with the lift does lift it (so the difference is the lift alone).
+  const auto lifted = simulate_grasp({table(), box(0.3, 0.6)}, "box", top_down({0.5, 0, 0.035}, 0.08), kGripper);
+  EXPECT_TRUE(lifted.lift_ran);
+  EXPECT_EQ(lifted.lifted_body, "box");
 }
 
 TEST(RobotGrasp, ClosingOnAirLiftsNothing) {

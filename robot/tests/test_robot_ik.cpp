@@ -1,5 +1,6 @@
 #include "test_scene_fixtures.hpp"
 
+#include <bcse/robot/observation_pose.hpp>
 #include <bcse/robot/robot_model.hpp>
 
 #include <gtest/gtest.h>
@@ -66,4 +67,26 @@ TEST(RobotIk, AcceptanceTestRejectsSolutions) {
   const IkResult r = m->ik_camera(m->fk_camera(q), q, o);
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.seeds_tried, 1 + o.num_seeds);
+}
+
+// The old scenes' camera (0.12 m in front of the base, 0.52 m up) is out of reach: the shared
+// check says so, and the search proposes the nearest reachable camera looking at the same point.
+TEST(RobotObservationPose, UnreachablePoseIsReportedAndTheSearchFindsAReachableOne) {
+  auto m = RobotModel::load(default_robot_urdf());
+  const Vec3 eye(0.12, 0.0, 0.52), target(0.56, 0.0, 0.0);
+  const IkResult far = reach_observation_pose(*m, camera_look_at(eye, target), observation_home());
+  EXPECT_FALSE(far.ok);
+  EXPECT_NE(far.reason.find("is not reachable by the arm"), std::string::npos) << far.reason;
+  const auto found = find_observation_pose(*m, eye, target);
+  ASSERT_TRUE(found.has_value());
+  EXPECT_GT(found->moved, 0.0);
+  EXPECT_LE(found->moved, 0.25 + 1e-9);
+  EXPECT_LT((found->eye - eye).norm() - found->moved, 1e-9);
+  // It looks at the target, upright, and the arm's FK reproduces it.
+  const Vec3 axis = found->T_base_camera.linear().col(2);
+  EXPECT_GT(axis.dot((target - found->eye).normalized()), 1 - 1e-9);
+  EXPECT_NEAR(found->T_base_camera.linear().col(0).z(), 0.0, 1e-9);  // image x horizontal
+  EXPECT_LT(found->T_base_camera.linear().col(1).z(), 0.0);           // image y points down
+  EXPECT_LT(position_distance(m->fk_camera(found->q), found->T_base_camera), 1e-4);
+  EXPECT_TRUE(reach_observation_pose(*m, found->T_base_camera, observation_home()).ok);
 }

@@ -4,6 +4,9 @@
 
 #include <bcse/world/outputs.hpp>
 #include <bcse/world/scene.hpp>
+#ifdef BCSE_HAVE_REACH
+#include <bcse/reach/scene_reach.hpp>
+#endif
 
 #include <iostream>
 
@@ -17,6 +20,8 @@ Command add_scene_command(CLI::App& app) {
     std::uint64_t seed = 0;
     int count = 1;
     std::vector<std::string> files;
+    bool reach = false, heavy = false, no_reach = false;
+    int hemisphere = 100;
   };
   auto o = std::make_shared<Opts>();
 
@@ -32,22 +37,69 @@ Command add_scene_command(CLI::App& app) {
       ->check(CLI::IsMember({"visible", "occluded", "heavy_occlusion"}));
   generate->add_option("--count", o->count, "how many scenes (seeds seed, seed+1, ...)")->check(CLI::PositiveNumber);
   generate->add_option("--out", o->out, "output folder")->required();
+#ifdef BCSE_HAVE_REACH
+  generate->add_flag("--no-reach", o->no_reach, "skip the arm's solvability check (scene check --reach) of each scene");
+#endif
 
   auto* check = sub->add_subcommand("check", "Load scene files and report every error with file:line:column");
   check->add_option("files", o->files, "scene files")->required()->check(CLI::ExistingFile);
+#ifdef BCSE_HAVE_REACH
+  check->add_flag("--reach", o->reach,
+                  "also check that the arm can solve each query: observation pose reachable (an error if not), a "
+                  "feasible grasp, 3 reachable views of a hidden target, a visible target visible from the pose used");
+  check->add_flag("--heavy", o->heavy,
+                  "with --reach: heavy occlusion, i.e. no top view and at most 20% of the reachable hemisphere views "
+                  "show a hidden target");
+  check->add_option("--hemisphere", o->hemisphere, "with --heavy: reachable hemisphere views sampled")
+      ->check(CLI::PositiveNumber);
+#endif
 
   return {sub, [o, render, generate, check]() {
             try {
               if (render->parsed()) {
                 for (const auto& f : world::render_scene_outputs(o->scene, o->out, o->seed)) std::cout << f.string() << "\n";
               } else if (generate->parsed()) {
+                const world::SceneKind kind = world::parse_scene_kind(o->kind);
+                world::SceneAcceptor accept;
+#ifdef BCSE_HAVE_REACH
+                if (!o->no_reach) {
+                  accept = [kind](const std::filesystem::path& f) -> std::string {
+                    reach::ReachOptions ro;
+                    ro.heavy = kind == world::SceneKind::HeavyOcclusion;
+                    ro.hemisphere_views = ro.heavy ? 100 : 0;
+                    const auto r = reach::check_scene_reach(f, ro);
+                    std::cerr << reach::format_reach(r);
+                    if (!r.observation_ok) return r.observation_reason;
+                    for (const auto& q : r.queries)
+                      if (!q.ok()) return q.id + ": " + q.problems.front();
+                    return "";
+                  };
+                }
+#endif
                 for (int i = 0; i < o->count; ++i)
-                  std::cout << world::generate_scene(o->seed + i, world::parse_scene_kind(o->kind), o->out).string() << "\n";
+                  std::cout << world::generate_scene(o->seed + i, kind, o->out, accept).string() << "\n";
               } else if (check->parsed()) {
                 bool ok = true;
                 for (const auto& f : o->files) {
                   try {
                     world::load_scene(f);
+#ifdef BCSE_HAVE_REACH
+                    if (o->reach) {
+                      reach::ReachOptions ro;
+                      ro.heavy = o->heavy;
+                      ro.hemisphere_views = o->heavy ? o->hemisphere : 0;
+                      ro.stop_early = false;  // report every feasible grasp and seeing view
+                      const auto r = reach::check_scene_reach(f, ro);
+                      std::cout << reach::format_reach(r);
+                      if (!r.ok()) {
+                        ok = false;
+                        if (r.observation_ok) std::cout << f << ": error: some query cannot be solved by the arm\n";
+                      } else {
+                        std::cout << f << ": ok, every query solvable\n";
+                      }
+                      continue;
+                    }
+#endif
                     std::cerr << f << ": ok\n";
                   } catch (const world::SceneError& e) {
                     std::cerr << e.what();

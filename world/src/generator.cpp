@@ -5,6 +5,7 @@
 #include <bcse/world/outputs.hpp>
 #include <bcse/world/world.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -49,6 +50,14 @@ const Colour kColours[] = {{"red", 200, 40, 40},   {"blue", 40, 70, 200},  {"gre
                            {"orange", 240, 130, 30}, {"purple", 140, 60, 170}, {"white", 225, 225, 220}, {"pink", 235, 110, 170}};
 
 const char* kKinds[] = {"mug", "cup", "flower", "ball", "can", "block", "pear"};
+
+// Where the arm works (base at the origin): top-down grasps with pre-grasp and a 15 cm lift
+// reach to about x = 0.5 m, so objects stay within x 0.22-0.46 m and |y| <= 0.24 m (targets are
+// moved within x 0.24-0.44 m, |y| <= 0.2 m).
+constexpr double kX0 = 0.22, kX1 = 0.46, kY = 0.24;
+// The observation pose, reachable by the arm's IK (robot::reach_observation_pose, checked by
+// `bcse scene check --reach` and the shipped-scene tests) and looking over that workspace.
+constexpr double kEye[3] = {0.08, -0.1, 0.4}, kLookAt[3] = {0.36, 0.0, 0.0};
 
 struct Obj {
   std::string name, kind;
@@ -162,7 +171,7 @@ class Builder {
   }
 
   // A free spot in the camera's view of the table.
-  Eigen::Vector2d spot(double rad, double x0 = 0.36, double x1 = 0.7, double y0 = -0.22, double y1 = 0.22) {
+  Eigen::Vector2d spot(double rad, double x0 = kX0, double x1 = kX1, double y0 = -kY, double y1 = kY) {
     for (int i = 0; i < 200; ++i) {
       const double x = r_.uniform(x0, x1), y = r_.uniform(y0, y1);
       if (free_at(x, y, rad)) return {x, y};
@@ -170,7 +179,7 @@ class Builder {
     throw std::runtime_error("no free spot");
   }
 
-  void place(Obj o, double x0 = 0.36, double x1 = 0.7) {
+  void place(Obj o, double x0 = kX0, double x1 = kX1) {
     const auto p = spot(o.radius, x0, x1);
     o.x = p.x();
     o.y = p.y();
@@ -239,7 +248,7 @@ class Builder {
     for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[r_.index(static_cast<int>(i))]);
     for (int i = 0; i < n_events && i < static_cast<int>(order.size()); ++i) {
       const Obj& o = objs_[order[i]];
-      move_event(o, spot(o.radius, 0.36, 0.66, -0.16, 0.16));
+      move_event(o, spot(o.radius, kX0 + 0.02, kX1 - 0.02, -0.2, 0.2));
     }
     // One query names a part (a handle or a stem) of a moved object that has parts.
     bool part_done = false;
@@ -251,80 +260,115 @@ class Builder {
     }
   }
 
-  void wall(const std::string& name, double x, double y, double len, double h) {
-    Occ w;
-    w.name = name;
-    w.x = x;
-    w.y = y;
-    w.radius = 0.02;
+  void occluder(const std::string& name, const std::string& yaml, double x, double y, double radius) {
+    Occ o;
+    o.name = name;
+    o.x = x;
+    o.y = y;
+    o.radius = radius;
+    o.yaml = yaml;
+    occs_.push_back(o);
+  }
+
+  // Occluder materials stand out from the wooden table (no wood, no brown).
+  static std::string occluder_material(int k) {
+    static const char* m[] = {
+        "{color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}",
+        "{color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}",
+        "{color: [70, 140, 130], color2: [40, 95, 90], texture: checker, scale: 0.02}",
+        "{color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}"};
+    return m[k % 4];
+  }
+
+  void wall(const std::string& name, double x, double y, double len, double h, int material) {
     std::ostringstream s;
     s << "type: wall, size: [0.02, " << len << ", " << h << "], position: [" << x << ", " << y << "]"
-      << ", material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}";
-    w.yaml = s.str();
-    occs_.push_back(w);
+      << ", material: " << occluder_material(material);
+    occluder(name, s.str(), x, y, 0.5 * len);
   }
 
   void occluded() {
-    // Two walls across the view; targets end up right behind them, distractors stay in front.
-    const double h = std::round(r_.uniform(0.18, 0.22) * 100) / 100;
-    const double xw = std::round(r_.uniform(0.6, 0.66) * 100) / 100;
-    wall("wall_left", xw, 0.14, 0.24, h);
-    wall("wall_right", xw + 0.03, -0.14, 0.24, h);
+    // Two walls across the view inside the arm's reach; the targets end up right behind them,
+    // near enough to a wall's end for a side grasp, and the distractors stay in front.
+    const double h = std::round(r_.uniform(0.19, 0.22) * 100) / 100;
+    const double xw = std::round(r_.uniform(0.33, 0.35) * 100) / 100;
+    const int m = r_.index(4);
+    wall("wall_left", xw, 0.12, 0.16, h, m);
+    wall("wall_right", xw + 0.01, -0.12, 0.16, h, m + 1);
     const std::vector<std::string> kinds{"mug", "flower", "ball", "can", "block", "pear", "cup"};
     const std::string a = kinds[r_.index(2)], b = kinds[2 + r_.index(5)];  // a has parts (handle, stem)
     int c = r_.index(8);
-    for (const auto& k : {a, a, b, b}) place(make_object(r_, k, kColours[c++ % 8], 0), 0.3, 0.54);
+    for (const auto& k : {a, a, b, b}) {
+      Obj o = make_object(r_, k, kColours[c++ % 8], 0);
+      const auto p = spot(o.radius, 0.18, 0.3, -0.24, 0.24);
+      o.x = p.x();
+      o.y = p.y();
+      objs_.push_back(o);
+    }
     // Targets: one of each pair, carried behind a wall; the other of the pair is moved in front.
     const Obj ta = obj(a, r_.index(2)), tb = obj(b, r_.index(2));
     const double gap = 0.07;
     const double side = r_.index(2) ? 1.0 : -1.0;
-    move_event(ta, {xw + (side > 0 ? 0 : 0.03) + gap + 0.01, side * 0.14 + r_.uniform(-0.02, 0.02)});
+    move_event(ta, {xw + (side > 0 ? 0 : 0.01) + gap, side * 0.12 + r_.uniform(-0.02, 0.02)});
     for (const auto& o : objs_)
       if (o.kind == a && o.name != ta.name) {
-        move_event(o, spot(o.radius, 0.3, 0.54));
+        move_event(o, spot(o.radius, 0.18, 0.3, -0.24, 0.24));
         break;
       }
-    move_event(tb, {xw + (side > 0 ? 0.03 : 0) + gap, -side * 0.14 + r_.uniform(-0.02, 0.02)});
+    move_event(tb, {xw + (side > 0 ? 0.01 : 0) + gap, -side * 0.12 + r_.uniform(-0.02, 0.02)});
     query_about(0, false, true);
     query_about(2, false, false);
   }
 
   void heavy() {
-    // S1..S4: under a shelf roof (blind from above), closed towards the camera; variants add a back
-    // board, a basket under the roof, or a second level.
-    const int variant = static_cast<int>(seed_ % 4);
+    // The target is carried into a tall shelf (roof above: blind from above) that is closed
+    // towards the camera and open to one side only; a box and a basket crowd the opening's
+    // surroundings, so few views look in. The roof is high enough for a side grasp to lift.
+    const double side = r_.index(2) ? 1.0 : -1.0;  // the opening faces +y or -y
+    const double depth = 0.22, width = 0.2, height = 0.3;
     Occ s;
     s.name = "shelf";
-    s.x = 0.62;
-    s.y = r_.index(2) ? 0.1 : -0.1;
-    s.radius = 0.13;
-    const double height = variant == 3 ? 0.26 : 0.16;
+    s.x = std::round(r_.uniform(0.36, 0.39) * 100) / 100;
+    s.y = -side * 0.06;
+    s.radius = 0.15;
     std::ostringstream y;
-    y << "type: shelf, size: [0.26, 0.24, " << height << "], thickness: 0.012, levels: " << (variant == 3 ? 2 : 1)
-      << ", back: " << (variant == 1 ? "true" : "false") << ", yaw: 90, position: [" << s.x << ", " << s.y << "]"
-      << ", material: {color: [160, 120, 80], color2: [120, 85, 55], texture: wood, scale: 0.03}";
+    // yaw 90: the shelf's back (+x) faces +y; yaw -90: it faces -y.
+    y << "type: shelf, size: [" << depth << ", " << width << ", " << height << "], thickness: 0.012, levels: 1"
+      << ", back: true, yaw: " << (side > 0 ? -90 : 90) << ", position: [" << s.x << ", " << s.y << "]"
+      << ", material: " << occluder_material(static_cast<int>(seed_));
     s.yaml = y.str();
     occs_.push_back(s);
-    if (variant == 2) {
-      Occ b;
-      b.name = "basket";
-      b.x = s.x;
-      b.y = s.y;
-      b.radius = 0;
-      b.yaml = "type: basket, size: [0.14, 0.14, 0.06], thickness: 0.006, position: [" + std::to_string(s.x) + ", " +
-               std::to_string(s.y) + "], material: {color: [150, 110, 60], color2: [110, 75, 40], texture: checker, scale: 0.012}";
-      occs_.push_back(b);
+    const double open_y = s.y + side * 0.5 * depth;  // the open face
+    {  // a crate flanks the opening on the far side (the arm comes from the near side)
+      std::ostringstream b;
+      const double bx = s.x + 0.5 * width, by = open_y + side * 0.05;
+      b << "type: box, size: [0.07, 0.08, 0.2], yaw: " << std::round(r_.uniform(-15, 15)) << ", position: [" << bx << ", "
+        << by << "], material: " << occluder_material(static_cast<int>(seed_) + 2);
+      occluder("crate", b.str(), bx, by, 0.06);
+    }
+    {  // a basket behind the shelf, clutter in the views from the far side
+      std::ostringstream b;
+      const double bx = s.x + 0.5 * width + 0.07, by = s.y - side * 0.03;
+      b << "type: basket, size: [0.1, 0.16, 0.12], thickness: 0.006, position: [" << bx << ", " << by
+        << "], material: " << occluder_material(static_cast<int>(seed_) + 3);
+      occluder("basket", b.str(), bx, by, 0.08);
     }
     const std::vector<std::string> small{"ball", "can", "block", "pear"};
     const std::string k = small[r_.index(4)];
     int c = r_.index(8);
-    for (int i = 0; i < 2; ++i) place(make_object(r_, k, kColours[c++ % 8], 0), 0.32, 0.5);
-    place(make_object(r_, r_.index(2) ? "mug" : "flower", kColours[c++ % 8], 0), 0.32, 0.5);
+    const double fy0 = side > 0 ? 0.0 : -kY, fy1 = side > 0 ? kY : 0.0;  // in front of the opening's side
+    for (int i = 0; i < 2; ++i) {
+      Obj o = make_object(r_, k, kColours[c++ % 8], 0);
+      const auto p = spot(o.radius, 0.2, 0.3, -kY, kY);
+      o.x = p.x();
+      o.y = p.y();
+      objs_.push_back(o);
+    }
+    place(make_object(r_, r_.index(2) ? "mug" : "flower", kColours[c++ % 8], 0), 0.2, 0.3);
     const Obj target = obj(k, r_.index(2));
-    if (variant == 2) events_.push_back({"put_into", target.name, "basket", std::nullopt});
-    else move_event(target, {s.x, s.y});
+    move_event(target, {s.x, open_y - side * 0.09});  // deep inside: few views look in
     const Obj& other = objs_.back();
-    move_event(other, spot(other.radius, 0.32, 0.5));
+    move_event(other, spot(other.radius, 0.2, 0.3, fy0, fy1));
     query_about(0, false, false);
   }
 
@@ -332,8 +376,9 @@ class Builder {
     std::ostringstream y;
     y << "# generated by bcse::world::generate_scene(seed " << seed_ << ", " << to_string(kind_) << ")\n";
     y << "name: " << to_string(kind_) << "_" << seed_ << "\nseed: " << seed_ << "\nfps: 15\n";
-    y << "table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}\n";
-    y << "camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}\n";
+    y << "table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}\n";
+    y << "camera: {position: [" << kEye[0] << ", " << kEye[1] << ", " << kEye[2] << "], look_at: [" << kLookAt[0] << ", "
+      << kLookAt[1] << ", " << kLookAt[2] << "]}\n";
     if (!occs_.empty()) {
       y << "occluders:\n";
       for (const auto& o : occs_) y << "  - {name: " << o.name << ", " << o.yaml << "}\n";
@@ -384,14 +429,15 @@ bool seen_from_some_view(World& w, const TargetTruth& t) {
 
 }  // namespace
 
-std::filesystem::path generate_scene(std::uint64_t seed, SceneKind kind, const std::filesystem::path& out_dir) {
+std::filesystem::path generate_scene(std::uint64_t seed, SceneKind kind, const std::filesystem::path& out_dir,
+                                     const SceneAcceptor& accept, int attempts) {
   std::filesystem::create_directories(out_dir / "meshes");
   const std::filesystem::path mesh = out_dir / "meshes" / "pear.obj";
   if (!std::filesystem::exists(mesh))
     std::filesystem::copy_file(std::filesystem::path(BCSE_SCENES_DIR) / "meshes" / "pear.obj", mesh);
   const std::filesystem::path path = out_dir / (std::string(to_string(kind)) + "_" + std::to_string(seed) + ".yaml");
   std::string last_problem;
-  for (std::uint64_t attempt = 0; attempt < 40; ++attempt) {
+  for (std::uint64_t attempt = 0; attempt < static_cast<std::uint64_t>(std::max(1, attempts)); ++attempt) {
     Candidate c;
     try {
       c = Builder(seed, attempt, kind).build();
@@ -426,13 +472,23 @@ std::filesystem::path generate_scene(std::uint64_t seed, SceneKind kind, const s
       if (!ok) break;
     }
     if (!ok) continue;
-    std::ofstream out(path);
-    out << c.yaml;
-    if (!out) throw std::runtime_error("cannot write " + path.string());
+    {
+      std::ofstream out(path);
+      out << c.yaml;
+      if (!out) throw std::runtime_error("cannot write " + path.string());
+    }
+    if (accept) {
+      const std::string problem = accept(path);
+      if (!problem.empty()) {
+        last_problem = problem;
+        std::filesystem::remove(path);
+        continue;
+      }
+    }
     return path;
   }
-  throw std::runtime_error("generate_scene(" + std::to_string(seed) + ", " + to_string(kind) +
-                           "): no valid scene in 40 attempts (last: " + last_problem + ")");
+  throw std::runtime_error("generate_scene(" + std::to_string(seed) + ", " + to_string(kind) + "): no valid scene in " +
+                           std::to_string(attempts) + " attempts (last: " + last_problem + ")");
 }
 
 }  // namespace bcse::world

@@ -1,5 +1,6 @@
 // Every shipped scene plays to its logged final state, and its targets are visible or hidden in the
-// initial observation as its set says (checked with the instance and part masks).
+// initial observation as its set says (checked with the instance and part masks). What the arm can
+// do in them (observation pose, grasps, reachable views) is robot/reach/tests/test_scene_reach.cpp.
 #include "outcomes.hpp"
 
 #include <bcse/world/ground_truth.hpp>
@@ -93,18 +94,8 @@ TEST_P(ShippedScene, PlaysToItsFinalStateWithTargetsAsItsSetSays) {
       const auto top = world.render(look_at(bcse::Vec3(c.x(), c.y(), 1.0), c, bcse::Vec3::UnitX()), masks_only());
       EXPECT_EQ(pixels(top, t), 0u);
     }
-    if (!want_visible && set != "scenes") {  // the default scene's hidden ball is covered: not findable
-      // Hidden targets must still be findable: some view around them sees them.
-      bool seen = false;
-      for (int el : {15, 30, 50})
-        for (int a = 0; a < 12 && !seen; ++a) {
-          const double az = 2 * M_PI * a / 12, e = el * M_PI / 180;
-          const bcse::Vec3 eye = t.box.center + 0.45 * bcse::Vec3(std::cos(e) * std::cos(az), std::cos(e) * std::sin(az), std::sin(e));
-          if (eye.x() < 0.05) continue;
-          seen = pixels(world.render(look_at(eye, t.box.center), masks_only()), t) >= 20;
-        }
-      EXPECT_TRUE(seen) << "no view around the target sees it";
-    }
+    // That hidden targets can be found from views the arm reaches, and grasped, is checked with
+    // the arm itself in robot/reach/tests/test_scene_reach.cpp.
   }
 }
 

@@ -2,6 +2,8 @@
 
 #include "scene_conversion.hpp"
 
+#include <bcse/robot/observation_pose.hpp>
+
 #include <algorithm>
 #include <filesystem>
 #include <numbers>
@@ -56,9 +58,6 @@ StageSpec SimRobotDriver::spec() {
           param_double("finger_force", 20.0, 1.0, 50.0, "closing force per finger (N)"),
           param_double("history_speed", 1.0, 0.1, 10.0, ">1 plays the person's motions faster (fewer frames)"),
           param_bool("render_noise", true, "D435-like depth noise and holes"),
-          param_bool("adapt_observation_pose", true,
-                     "when the scene's camera pose is out of reach, use the nearest reachable one looking at the "
-                     "same point (logged); false: fail the episode"),
       },
   };
 }
@@ -81,7 +80,6 @@ void SimRobotDriver::configure(const Params& p, Context& ctx) {
   grasp_options_.finger_force = p.get_double("finger_force");
   history_speed_ = p.get_double("history_speed");
   render_noise_ = p.get_bool("render_noise");
-  adapt_observation_ = p.get_bool("adapt_observation_pose");
   checker_ = std::make_shared<robot::CollisionChecker>(model_, checker_options_);
   for (const auto& [a, b] : checker_->zero_pose_self_collisions()) {
     ctx.log(LogLevel::Warn, "robot model: " + a + " and " + b + " collide at the zero pose");
@@ -114,8 +112,8 @@ void SimRobotDriver::reset(const EpisodeSpec& episode, Context& ctx) {
   const std::string file = episode.scene.empty() ? default_scene_ : episode.scene;
   scene_ = std::make_shared<world::Scene>(world::load_scene(file));
   if (episode_.query.empty() && !scene_->queries.empty()) episode_.query = scene_->queries.front().id;
-  const JointVector q_obs = observation_configuration(ctx, file);
-  world_ = std::make_unique<world::World>(*scene_);  // renders the history from the (adapted) pose
+  world_ = std::make_unique<world::World>(*scene_);  // settles the scene; renders the history from its pose
+  const JointVector q_obs = observation_configuration(file);
   held_.assign(scene_->bodies.size(), false);
   clock_ = 0;
   frames_rendered_ = 0;
@@ -143,58 +141,18 @@ void SimRobotDriver::reset(const EpisodeSpec& episode, Context& ctx) {
   sync_checker_scene();  // objects moved during the history
 }
 
-JointVector SimRobotDriver::observation_configuration(Context& ctx, const std::string& file) {
+JointVector SimRobotDriver::observation_configuration(const std::string& file) {
   // The arm is placed (not moved) at the observation pose: IK, limits and collisions checked
-  // against the scene at rest (world::World settles it the same way before the history).
-  {
-    world::World initial(*scene_);
-    checker_->set_scene(collision_scene(*scene_, initial.poses()));
-  }
-  robot::IkOptions ik = motion_.ik;
-  ik.accept = [&](const JointVector& q) { return checker_->check_configuration(q).ok; };
-  const Pose wanted = scene_->T_base_camera;
-  robot::IkResult obs = model_->ik_camera(wanted, home_, ik);
+  // against the scene at rest (the episode's world, settled, before the history).
+  checker_->set_scene(collision_scene(*scene_, world_poses()));
+  // The scene's pose is used as it is: an unreachable one is the scene's error
+  // (`bcse scene check --reach` finds it; robot::find_observation_pose proposes one).
+  const robot::IkResult obs = robot::reach_observation_pose(
+      *model_, scene_->T_base_camera, home_, [&](const JointVector& q) { return checker_->check_configuration(q).ok; });
   if (obs.ok) return obs.q;
-  if (!adapt_observation_) {
-    throw std::runtime_error("scene '" + file + "': the observation pose is not reachable: " + obs.reason);
-  }
-  // The scene's camera was placed without this arm in mind: keep the point it
-  // looks at and search nearby eye positions, nearest first, image kept upright.
-  const Vec3 eye = wanted.translation(), axis = wanted.linear().col(2);
-  const Vec3 target = axis.z() < -1e-3 ? Vec3(eye - (eye.z() / axis.z()) * axis) : Vec3(eye + 0.5 * axis);
-  Vec3 forward(target.x() - eye.x(), target.y() - eye.y(), 0);
-  forward = forward.norm() > 1e-6 ? forward.normalized() : Vec3::UnitX();
-  const Vec3 left = Vec3::UnitZ().cross(forward);
-  std::vector<Vec3> offsets;
-  for (int f = -2; f <= 10; ++f)
-    for (int z = -2; z <= 4; ++z)
-      for (int l = -2; l <= 2; ++l) offsets.push_back(0.025 * (f * forward + l * left + z * Vec3::UnitZ()));
-  std::stable_sort(offsets.begin(), offsets.end(), [](const Vec3& a, const Vec3& b) { return a.norm() < b.norm(); });
-  robot::IkOptions quick = ik;
-  quick.num_seeds = 8;
-  robot::IkOptions near = quick;
-  near.num_seeds = 2;
-  // Not on the rim of the workspace: the views around it must stay reachable.
-  auto roomy = [&](const Pose& T, const JointVector& q) {
-    for (int axis = 0; axis < 3; ++axis) {
-      for (double sign : {-1.0, 1.0}) {
-        Pose moved = T;
-        moved.translation()[axis] += sign * 0.04;
-        if (!model_->ik_camera(moved, q, near).ok) return false;
-      }
-    }
-    return true;
-  };
-  for (const Vec3& d : offsets) {
-    const Pose T = world::look_at(eye + d, target);
-    const robot::IkResult r = model_->ik_camera(T, home_, quick);
-    if (!r.ok || !roomy(T, r.q)) continue;
-    ctx.log(LogLevel::Warn, "scene '" + file + "': observation pose not reachable by the arm (" + obs.reason +
-                                "); using the camera " + mm(d.norm()) + " mm away, looking at the same point");
-    scene_->T_base_camera = T;
-    return r.q;
-  }
-  throw std::runtime_error("scene '" + file + "': no reachable observation pose near the scene's: " + obs.reason);
+  throw std::runtime_error("scene '" + file + "': the observation pose is not reachable (" + obs.reason +
+                           "); the driver does not move it: fix the scene's camera (bcse scene check --reach " + file +
+                           ")");
 }
 
 Video SimRobotDriver::history(Context&) {
@@ -315,13 +273,13 @@ GraspResult SimRobotDriver::grasp(const Grasp& requested, Context& ctx) {
   const std::vector<Pose> before = world_poses();
   Grasp at_arm = g;
   at_arm.T_base_grasp = model_->fk_grasp(arm_->joints());  // where the gripper really is
-  robot::GraspSimOptions o = grasp_options_;
-  o.seed = static_cast<unsigned>(episode_.seed);
-  const auto out = robot::simulate_grasp(physics_bodies(*scene_, before, held_), "", at_arm, gripper_, o);
-
   allow_holding();
   const auto lifted_move = arm_->execute(plan->lift);
   checker_->clear_allowed_contacts();
+  robot::GraspSimOptions o = grasp_options_;
+  o.seed = static_cast<unsigned>(episode_.seed);
+  o.lift = lifted_move.ok;  // a refused lift leaves the fingers closed where they are
+  const auto out = robot::simulate_grasp(physics_bodies(*scene_, before, held_), "", at_arm, gripper_, o);
 
   // The world takes the simulated outcome.
   for (const auto& [name, T] : out.final_poses) {
@@ -333,9 +291,9 @@ GraspResult SimRobotDriver::grasp(const Grasp& requested, Context& ctx) {
     const int i = scene_->find(out.lifted_body);
     held_[static_cast<size_t>(i)] = true;
     world_->physics().hold(i);
-    const Vec3 p_body = before[static_cast<size_t>(i)].inverse() * at_arm.T_base_grasp.translation();
-    const std::string part = nearest_part(scene_->bodies[static_cast<size_t>(i)], p_body);
-    grasped = out.lifted_body + (part.empty() ? "" : "." + part);
+    // The part the fingers touch (physics parts are named body.part).
+    grasped = scene_->bodies[static_cast<size_t>(i)].parts.size() > 1 && !out.held_part.empty() ? out.held_part
+                                                                                                : out.lifted_body;
   }
   truth_->set_grasped(grasped);
   sync_checker_scene();

@@ -41,7 +41,7 @@ class SimRobotDriver final : public RobotDriver {
   const robot::RobotModel& model() const { return *model_; }
 
  private:
-  JointVector observation_configuration(Context& ctx, const std::string& file);
+  JointVector observation_configuration(const std::string& file);
   struct GraspPlan {
     robot::MotionResult pre, approach, lift;
   };
@@ -60,7 +60,6 @@ class SimRobotDriver final : public RobotDriver {
   JointVector home_;
   double history_speed_ = 1.0;
   bool render_noise_ = true;
-  bool adapt_observation_ = true;
 
   // per episode
   EpisodeSpec episode_;

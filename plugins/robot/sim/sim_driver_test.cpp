@@ -180,6 +180,9 @@ TEST(RobotSimDriver, DefaultSceneLoadsWithAReachableObservationPose) {
   EXPECT_EQ(eps[0].query, "q_handle");
   const JointVector q = d.joints(h.context());
   EXPECT_TRUE(d.arm().checker().check_configuration(q).ok);
-  EXPECT_LT(robot::position_distance(d.model().fk_camera(q), d.world().scene().T_base_camera), 1e-4);
+  // Against the file itself, not the copy the driver holds: the arm holds the pose as written.
+  const auto file = bcse::world::load_scene(BCSE_DEFAULT_SCENE);
+  EXPECT_LT(robot::position_distance(d.model().fk_camera(q), file.T_base_camera), 1e-4);
+  EXPECT_LT(robot::rotation_distance(d.model().fk_camera(q), file.T_base_camera), 1e-3);
   EXPECT_FALSE(d.history(h.context()).frames.empty());
 }

@@ -54,6 +54,9 @@ struct GraspSimOptions {
   double lift_speed = 0.1;         ///< m/s
   double hold_time = 1.0;          ///< s
   double min_lift = 0.10;          ///< m the target must rise to count as lifted
+  /// false: the arm's lift was refused, so the gripper closes and stays; nothing
+  /// is lifted and the poses are those after closing.
+  bool lift = true;
   /// Execution noise on the grasp pose (0 = exact), drawn from `seed`.
   double position_noise = 0;
   double orientation_noise = 0;
@@ -63,9 +66,14 @@ struct GraspSimOptions {
 struct GraspOutcome {
   bool success = false;
   std::string lifted_body;  ///< body held and lifted at the end ("" when none)
+  std::string held_body;    ///< body both fingers touch at the end, lifted or not ("" when none)
+  /// Name of the held body's part (its PhysicsBody::parts entry) the fingers touch
+  /// most, preferring parts both fingers touch: what the gripper really holds.
+  std::string held_part;
   std::string reason;
   double target_lift = 0;         ///< m the target rose
   double lifted_height = 0;       ///< m the lifted body rose (0 when none)
+  bool lift_ran = false;          ///< the lift phase was simulated (GraspSimOptions::lift)
   double final_opening = 0;       ///< m between the inner finger faces at the end
   bool target_touched = false;    ///< a finger touched the target while closing
   int steps = 0;

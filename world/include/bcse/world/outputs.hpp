@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,10 +14,16 @@ enum class SceneKind { Visible, Occluded, HeavyOcclusion };
 SceneKind parse_scene_kind(const std::string& kind);
 const char* to_string(SceneKind kind);
 
+/// A further test of a written candidate scene file (e.g. that the arm can solve it, which
+/// needs the robot library): "" accepts it, anything else is the problem and rejects it.
+using SceneAcceptor = std::function<std::string(const std::filesystem::path& candidate)>;
+
 /// Writes a procedurally generated, validated scene file into `out_dir` and returns its path.
 /// The scene's queries are checked by rendering: targets visible (Visible) or hidden from the
-/// observation pose (Occluded) and also from above (HeavyOcclusion).
-std::filesystem::path generate_scene(std::uint64_t seed, SceneKind kind, const std::filesystem::path& out_dir);
+/// observation pose (Occluded) and also from above (HeavyOcclusion); then by `accept`, if given.
+/// Throws std::runtime_error when no attempt of `attempts` passes.
+std::filesystem::path generate_scene(std::uint64_t seed, SceneKind kind, const std::filesystem::path& out_dir,
+                                     const SceneAcceptor& accept = {}, int attempts = 40);
 
 /// Plays the scene and writes into `out_dir`: color.png, depth.png (16-bit mm), instance_mask.png,
 /// part_mask.png (16-bit ids), masks_preview.png, contact_sheet.png, history/frame-NNNNNN.{color,depth}.png,

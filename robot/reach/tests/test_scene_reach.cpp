@@ -1,0 +1,91 @@
+// Every shipped scene is solvable by the arm, checked the way the pipeline runs it: the
+// observation pose the driver holds (the scene's own, never moved), a feasible grasp of every
+// target from the fixed candidate set, at least three reachable views that see a hidden target
+// (the driver's planning check), a visible target visible from the pose used; heavy_occlusion
+// scenes hide the target from the top view and from most reachable hemisphere views.
+#include <bcse/reach/scene_reach.hpp>
+#include <bcse/robot/observation_pose.hpp>
+#include <bcse/robot/robot_model.hpp>
+#include <bcse/world/scene.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <unistd.h>
+
+using namespace bcse;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> shipped_scenes() {
+  std::vector<std::string> out{"default.yaml"};
+  for (const char* set : {"visible", "occluded", "heavy_occlusion"})
+    for (const auto& e : fs::directory_iterator(fs::path(BCSE_SCENES_DIR) / set))
+      if (e.path().extension() == ".yaml") out.push_back(std::string(set) + "/" + e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+class ShippedSceneReach : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+TEST_P(ShippedSceneReach, EveryQueryIsSolvableByTheArm) {
+  const fs::path path = fs::path(BCSE_SCENES_DIR) / GetParam();
+  const bool heavy = path.parent_path().filename() == "heavy_occlusion";
+  reach::ReachOptions o;
+  o.heavy = heavy;
+  o.hemisphere_views = heavy ? 100 : 0;
+  const reach::SceneReach r = reach::check_scene_reach(path, o);
+  std::cout << reach::format_reach(r);
+  ASSERT_TRUE(r.observation_ok) << r.observation_reason;
+  // The arm holds the scene's pose itself (nothing was moved).
+  const auto file = world::load_scene(path);
+  EXPECT_LT(robot::position_distance(r.T_observation, file.T_base_camera), 1e-4);
+  ASSERT_EQ(r.queries.size(), file.queries.size());
+  for (const auto& q : r.queries) {
+    SCOPED_TRACE(q.id + " " + q.target);
+    EXPECT_GE(q.grasps_feasible, 1) << q.grasp_failure;
+    if (q.expect_visible) {
+      EXPECT_GE(q.initial_pixels, o.min_visible_pixels);
+    } else {
+      EXPECT_EQ(q.initial_pixels, 0u);
+      EXPECT_GE(q.views_seen, 3);
+    }
+    if (heavy) {
+      EXPECT_EQ(q.top_view_pixels, 0u);
+      EXPECT_EQ(q.hemisphere_reachable, 100);
+      EXPECT_LE(q.hemisphere_showing, 20) << "of 100 reachable views";
+    }
+    for (const auto& p : q.problems) ADD_FAILURE() << p;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, ShippedSceneReach, ::testing::ValuesIn(shipped_scenes()),
+                         [](const ::testing::TestParamInfo<std::string>& i) {
+                           std::string n = i.param;
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+TEST(SceneReach, AnUnreachableObservationPoseIsAnError) {
+  // The old scenes' camera, 0.12 m in front of the base at 0.52 m: out of the arm's reach.
+  const fs::path dir = fs::temp_directory_path() / ("bcse_reach_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path f = dir / "far_camera.yaml";
+  std::ofstream(f) << "name: far_camera\ncamera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}\n"
+                      "objects:\n  - {name: ball, type: sphere, radius: 0.03, position: [0.35, 0.0]}\n"
+                      "queries:\n  - {id: q1, instruction: the ball, target: ball}\n";
+  const reach::SceneReach r = reach::check_scene_reach(f);
+  EXPECT_FALSE(r.observation_ok);
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.observation_reason.find("not reachable"), std::string::npos) << r.observation_reason;
+  EXPECT_NE(reach::format_reach(r).find("error: observation pose"), std::string::npos);
+  fs::remove_all(dir);
+}
