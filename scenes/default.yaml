@@ -1,6 +1,7 @@
 # Built-in demo scene: a person moves a mug, slides the flower, puts the pear into the basket and
-# covers a ball with a cup. Everything lies within reach of the arm (base at the origin): top-down
-# grasps with pre-grasp and lift reach about 0.5 m.
+# covers a ball with a cup. Every query target lies within reach of the arm (base at the origin):
+# top-down grasps with pre-grasp and lift reach about 0.5 m; the camera pose is one the arm holds
+# (bcse scene check --reach scenes/default.yaml).
 name: default
 description: demo tabletop with a mug, a cup, a pear, a flower, a ball, a basket and a wall
 seed: 1
@@ -9,8 +10,8 @@ table:
   size: [0.7, 1.0, 0.04]
   position: [0.43, 0.0]
 camera:
-  position: [0.12, 0.0, 0.52]
-  look_at: [0.44, 0.0, 0.0]
+  position: [0.08, -0.1, 0.4]
+  look_at: [0.36, 0.0, 0.0]
 lights:
   - {type: ambient, intensity: 0.35}
   - {type: directional, direction: [0.3, 0.4, -1.0], intensity: 0.6}
@@ -55,7 +56,7 @@ objects:
   - name: ball
     type: sphere
     radius: 0.028
-    position: [0.40, -0.22]
+    position: [0.40, -0.18]
     mass: 0.1
     material: {color: [240, 150, 30], color2: [120, 60, 10], texture: checker, scale: 0.012}
   - name: flower
@@ -67,7 +68,7 @@ objects:
     mass: 0.05
     material: {color: [230, 80, 170], color2: [250, 220, 240], texture: dots, scale: 0.008}
 events:
-  - {action: pick_and_place, object: red_mug, to: [0.38, 0.24]}
+  - {action: pick_and_place, object: red_mug, to: [0.38, 0.2]}
   - {action: put_into, object: pear, other: basket}
   - {action: move, object: flower, to: [0.32, 0.02], yaw: -90}
   - {action: cover, object: blue_cup, other: ball}
@@ -84,7 +85,3 @@ queries:
     instruction: "the stem of the flower that was slid across the table"
     target: flower.stem
     expect: visible
-  - id: q_ball
-    instruction: "the object that was covered last"
-    target: ball
-    expect: hidden

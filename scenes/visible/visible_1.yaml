@@ -2,19 +2,18 @@
 name: visible_1
 seed: 1
 fps: 15
-table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
-camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
+table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}
+camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0, 0]}
 objects:
-  - {name: white_mug, type: mug, radius: 0.039, height: 0.098, thickness: 0.006, mass: 0.25, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: dots, scale: 0.015}, position: [0.408394, 0.218486], yaw: 159}
-  - {name: pink_mug, type: mug, radius: 0.045, height: 0.083, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: dots, scale: 0.015}, position: [0.456124, -0.0771232], yaw: -82}
-  - {name: red_ball, type: sphere, radius: 0.027, mass: 0.1, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: checker, scale: 0.012}, position: [0.662491, 0.0508409], yaw: -110}
-  - {name: blue_ball, type: sphere, radius: 0.031, mass: 0.1, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: checker, scale: 0.012}, position: [0.53205, -0.207016], yaw: -84}
-  - {name: green_cup, type: cup, radius: 0.046, height: 0.098, thickness: 0.006, mass: 0.25, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: stripes, scale: 0.015}, position: [0.670718, 0.213904], yaw: 149}
+  - {name: purple_mug, type: mug, radius: 0.044, height: 0.082, thickness: 0.006, mass: 0.25, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: dots, scale: 0.015}, position: [0.377312, 0.0829075], yaw: -77}
+  - {name: white_mug, type: mug, radius: 0.045, height: 0.091, thickness: 0.006, mass: 0.25, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: dots, scale: 0.015}, position: [0.432434, -0.167989], yaw: 42}
+  - {name: pink_can, type: cylinder, radius: 0.03, height: 0.105, mass: 0.2, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: stripes, scale: 0.02}, position: [0.279526, 0.19515], yaw: -112}
+  - {name: red_can, type: cylinder, radius: 0.03, height: 0.094, mass: 0.2, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: stripes, scale: 0.02}, position: [0.387253, 0.217137], yaw: -52}
 events:
-  - {action: pick_and_place, object: pink_mug, to: [0.628, -0.086]}
-  - {action: pick_and_place, object: green_cup, to: [0.515, 0.126]}
-  - {action: pick_and_place, object: blue_ball, to: [0.361, 0.075]}
+  - {action: pick_and_place, object: red_can, to: [0.372, -0.051]}
+  - {action: pick_and_place, object: purple_mug, to: [0.247, -0.174]}
+  - {action: pick_and_place, object: pink_can, to: [0.258, -0.009]}
 queries:
-  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: pink_mug.handle, expect: visible}
-  - {id: q2, instruction: "pick up the cup that was moved second", target: green_cup, expect: visible}
-  - {id: q3, instruction: "pick up the ball that was moved last", target: blue_ball, expect: visible}
+  - {id: q1, instruction: "pick up the can that was moved first", target: red_can, expect: visible}
+  - {id: q2, instruction: "pick up the handle of the mug that was moved second", target: purple_mug.handle, expect: visible}
+  - {id: q3, instruction: "pick up the can that was moved last", target: pink_can, expect: visible}

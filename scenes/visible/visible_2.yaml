@@ -2,17 +2,17 @@
 name: visible_2
 seed: 2
 fps: 15
-table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
-camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
+table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}
+camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0, 0]}
 objects:
-  - {name: orange_mug, type: mug, radius: 0.039, height: 0.096, thickness: 0.006, mass: 0.25, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: dots, scale: 0.015}, position: [0.37302, 0.14519], yaw: -83}
-  - {name: purple_mug, type: mug, radius: 0.039, height: 0.097, thickness: 0.006, mass: 0.25, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: dots, scale: 0.015}, position: [0.516878, -0.04379], yaw: -101}
-  - {name: white_cup, type: cup, radius: 0.046, height: 0.096, thickness: 0.006, mass: 0.25, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: stripes, scale: 0.015}, position: [0.65436, -0.151599], yaw: 57}
-  - {name: pink_cup, type: cup, radius: 0.037, height: 0.093, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: stripes, scale: 0.015}, position: [0.552355, 0.213137], yaw: -132}
-  - {name: red_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: noise, scale: 0.01}, position: [0.367672, -0.0057501], yaw: -104}
+  - {name: orange_mug, type: mug, radius: 0.039, height: 0.096, thickness: 0.006, mass: 0.25, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: dots, scale: 0.015}, position: [0.229191, 0.158389], yaw: -83}
+  - {name: purple_mug, type: mug, radius: 0.039, height: 0.097, thickness: 0.006, mass: 0.25, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: dots, scale: 0.015}, position: [0.330738, -0.0477709], yaw: -101}
+  - {name: white_cup, type: cup, radius: 0.046, height: 0.096, thickness: 0.006, mass: 0.25, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: stripes, scale: 0.015}, position: [0.427784, -0.165381], yaw: 57}
+  - {name: pink_cup, type: cup, radius: 0.037, height: 0.093, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: stripes, scale: 0.015}, position: [0.35578, 0.232513], yaw: -132}
+  - {name: red_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: noise, scale: 0.01}, position: [0.345112, 0.0928593], yaw: -104}
 events:
-  - {action: pick_and_place, object: pink_cup, to: [0.396, -0.106]}
-  - {action: pick_and_place, object: red_pear, to: [0.605, 0.119]}
+  - {action: pick_and_place, object: red_pear, to: [0.434, 0.15]}
+  - {action: pick_and_place, object: purple_mug, to: [0.26, -0.191]}
 queries:
-  - {id: q1, instruction: "pick up the cup that was moved first", target: pink_cup, expect: visible}
-  - {id: q2, instruction: "pick up the pear that was moved last", target: red_pear, expect: visible}
+  - {id: q1, instruction: "pick up the pear that was moved first", target: red_pear, expect: visible}
+  - {id: q2, instruction: "pick up the handle of the mug that was moved last", target: purple_mug.handle, expect: visible}

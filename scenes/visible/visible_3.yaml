@@ -2,19 +2,19 @@
 name: visible_3
 seed: 3
 fps: 15
-table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
-camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
+table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}
+camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0, 0]}
 objects:
-  - {name: orange_mug, type: mug, radius: 0.037, height: 0.091, thickness: 0.006, mass: 0.25, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: dots, scale: 0.015}, position: [0.386957, 0.0224811], yaw: -8}
-  - {name: purple_mug, type: mug, radius: 0.037, height: 0.086, thickness: 0.006, mass: 0.25, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: dots, scale: 0.015}, position: [0.513377, -0.11993], yaw: 81}
-  - {name: white_block, type: box, size: [0.056, 0.056, 0.056], mass: 0.12, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: checker, scale: 0.015}, position: [0.644607, -0.139862], yaw: 129}
-  - {name: pink_block, type: box, size: [0.053, 0.053, 0.053], mass: 0.12, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: checker, scale: 0.015}, position: [0.653039, 0.175199], yaw: 31}
-  - {name: red_cup, type: cup, radius: 0.037, height: 0.098, thickness: 0.006, mass: 0.25, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: stripes, scale: 0.015}, position: [0.596357, -0.024937], yaw: -3}
+  - {name: yellow_mug, type: mug, radius: 0.044, height: 0.087, thickness: 0.006, mass: 0.25, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: dots, scale: 0.015}, position: [0.456116, -0.200511], yaw: -100}
+  - {name: orange_mug, type: mug, radius: 0.04, height: 0.097, thickness: 0.006, mass: 0.25, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: dots, scale: 0.015}, position: [0.345772, 0.199759], yaw: -125}
+  - {name: purple_can, type: cylinder, radius: 0.03, height: 0.098, mass: 0.2, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: stripes, scale: 0.02}, position: [0.221608, -0.156848], yaw: -151}
+  - {name: white_can, type: cylinder, radius: 0.03, height: 0.103, mass: 0.2, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: stripes, scale: 0.02}, position: [0.318886, -0.182344], yaw: 142}
+  - {name: pink_ball, type: sphere, radius: 0.028, mass: 0.1, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: checker, scale: 0.012}, position: [0.2605, -0.0517248], yaw: 107}
 events:
-  - {action: pick_and_place, object: purple_mug, to: [0.542, 0.099]}
-  - {action: pick_and_place, object: white_block, to: [0.376, -0.123]}
-  - {action: pick_and_place, object: red_cup, to: [0.374, 0.16]}
+  - {action: pick_and_place, object: yellow_mug, to: [0.425, 0.009]}
+  - {action: pick_and_place, object: purple_can, to: [0.252, 0.066]}
+  - {action: pick_and_place, object: white_can, to: [0.368, -0.097]}
 queries:
-  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: purple_mug.handle, expect: visible}
-  - {id: q2, instruction: "pick up the block that was moved second", target: white_block, expect: visible}
-  - {id: q3, instruction: "pick up the cup that was moved last", target: red_cup, expect: visible}
+  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: yellow_mug.handle, expect: visible}
+  - {id: q2, instruction: "pick up the can that was moved second", target: purple_can, expect: visible}
+  - {id: q3, instruction: "pick up the can that was moved last", target: white_can, expect: visible}

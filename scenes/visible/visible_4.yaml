@@ -2,17 +2,17 @@
 name: visible_4
 seed: 4
 fps: 15
-table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
-camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
+table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}
+camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0, 0]}
 objects:
-  - {name: blue_mug, type: mug, radius: 0.042, height: 0.083, thickness: 0.006, mass: 0.25, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: dots, scale: 0.015}, position: [0.692961, -0.0111395], yaw: -50}
-  - {name: green_mug, type: mug, radius: 0.039, height: 0.088, thickness: 0.006, mass: 0.25, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: dots, scale: 0.015}, position: [0.510186, -0.152381], yaw: -143}
-  - {name: yellow_can, type: cylinder, radius: 0.03, height: 0.099, mass: 0.2, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: stripes, scale: 0.02}, position: [0.418359, 0.211359], yaw: -104}
-  - {name: orange_can, type: cylinder, radius: 0.03, height: 0.087, mass: 0.2, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: stripes, scale: 0.02}, position: [0.560199, 0.160032], yaw: -19}
-  - {name: purple_block, type: box, size: [0.046, 0.046, 0.046], mass: 0.12, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: checker, scale: 0.015}, position: [0.450478, 0.036495], yaw: -59}
+  - {name: blue_mug, type: mug, radius: 0.038, height: 0.081, thickness: 0.006, mass: 0.25, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: dots, scale: 0.015}, position: [0.256668, 0.0573889], yaw: 103}
+  - {name: green_mug, type: mug, radius: 0.037, height: 0.089, thickness: 0.006, mass: 0.25, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: dots, scale: 0.015}, position: [0.398976, -0.164393], yaw: -131}
+  - {name: yellow_cup, type: cup, radius: 0.036, height: 0.087, thickness: 0.006, mass: 0.25, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: stripes, scale: 0.015}, position: [0.326037, -0.0455983], yaw: -124}
+  - {name: orange_cup, type: cup, radius: 0.036, height: 0.091, thickness: 0.006, mass: 0.25, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: stripes, scale: 0.015}, position: [0.430685, 0.221533], yaw: 150}
+  - {name: purple_block, type: box, size: [0.048, 0.048, 0.048], mass: 0.12, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: checker, scale: 0.015}, position: [0.241978, -0.199897], yaw: 172}
 events:
-  - {action: pick_and_place, object: green_mug, to: [0.361, -0.069]}
-  - {action: pick_and_place, object: purple_block, to: [0.563, 0.055]}
+  - {action: pick_and_place, object: orange_cup, to: [0.403, 0.116]}
+  - {action: pick_and_place, object: purple_block, to: [0.251, 0.196]}
 queries:
-  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: green_mug.handle, expect: visible}
+  - {id: q1, instruction: "pick up the cup that was moved first", target: orange_cup, expect: visible}
   - {id: q2, instruction: "pick up the block that was moved last", target: purple_block, expect: visible}

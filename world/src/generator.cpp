@@ -74,7 +74,13 @@ struct Obj {
 
 struct Occ {
   std::string name, yaml;
-  double x = 0, y = 0, radius = 0;
+  double x = 0, y = 0, radius = 0;  ///< radius: margin around the footprint rectangle
+  double hx = 0, hy = 0;            ///< footprint half extents (axis-aligned; 0: a disc of `radius`)
+  /// Distance from (px, py) to the footprint rectangle.
+  double distance(double px, double py) const {
+    const double dx = std::max(0.0, std::abs(px - x) - hx), dy = std::max(0.0, std::abs(py - y) - hy);
+    return std::hypot(dx, dy);
+  }
 };
 
 struct Ev {
@@ -164,7 +170,7 @@ class Builder {
     for (const auto& o : objs_)
       if (std::hypot(o.x - x, o.y - y) < o.radius + rad + 0.02) return false;
     for (const auto& o : occs_)
-      if (std::hypot(o.x - x, o.y - y) < o.radius + rad + 0.02) return false;
+      if (o.distance(x, y) < o.radius + rad + 0.02) return false;
     for (const auto& d : taken_)
       if ((d - Eigen::Vector2d(x, y)).norm() < rad + 0.08) return false;
     return true;
@@ -176,7 +182,9 @@ class Builder {
       const double x = r_.uniform(x0, x1), y = r_.uniform(y0, y1);
       if (free_at(x, y, rad)) return {x, y};
     }
-    throw std::runtime_error("no free spot");
+    std::ostringstream m;
+    m << "no free spot of radius " << rad << " in x " << x0 << "-" << x1 << ", y " << y0 << "-" << y1;
+    throw std::runtime_error(m.str());
   }
 
   void place(Obj o, double x0 = kX0, double x1 = kX1) {
@@ -260,12 +268,14 @@ class Builder {
     }
   }
 
-  void occluder(const std::string& name, const std::string& yaml, double x, double y, double radius) {
+  void occluder(const std::string& name, const std::string& yaml, double x, double y, double hx, double hy) {
     Occ o;
     o.name = name;
     o.x = x;
     o.y = y;
-    o.radius = radius;
+    o.hx = hx;
+    o.hy = hy;
+    o.radius = 0.005;
     o.yaml = yaml;
     occs_.push_back(o);
   }
@@ -284,14 +294,14 @@ class Builder {
     std::ostringstream s;
     s << "type: wall, size: [0.02, " << len << ", " << h << "], position: [" << x << ", " << y << "]"
       << ", material: " << occluder_material(material);
-    occluder(name, s.str(), x, y, 0.5 * len);
+    occluder(name, s.str(), x, y, 0.01, 0.5 * len);
   }
 
   void occluded() {
     // Two walls across the view inside the arm's reach; the targets end up right behind them,
     // near enough to a wall's end for a side grasp, and the distractors stay in front.
     const double h = std::round(r_.uniform(0.19, 0.22) * 100) / 100;
-    const double xw = std::round(r_.uniform(0.33, 0.35) * 100) / 100;
+    const double xw = std::round(r_.uniform(0.30, 0.32) * 100) / 100;
     const int m = r_.index(4);
     wall("wall_left", xw, 0.12, 0.16, h, m);
     wall("wall_right", xw + 0.01, -0.12, 0.16, h, m + 1);
@@ -300,19 +310,19 @@ class Builder {
     int c = r_.index(8);
     for (const auto& k : {a, a, b, b}) {
       Obj o = make_object(r_, k, kColours[c++ % 8], 0);
-      const auto p = spot(o.radius, 0.18, 0.3, -0.24, 0.24);
+      const auto p = spot(o.radius, 0.15, 0.27, -0.32, 0.32);
       o.x = p.x();
       o.y = p.y();
       objs_.push_back(o);
     }
     // Targets: one of each pair, carried behind a wall; the other of the pair is moved in front.
     const Obj ta = obj(a, r_.index(2)), tb = obj(b, r_.index(2));
-    const double gap = 0.07;
+    const double gap = 0.105;  // room for open fingers between the wall and the target
     const double side = r_.index(2) ? 1.0 : -1.0;
     move_event(ta, {xw + (side > 0 ? 0 : 0.01) + gap, side * 0.12 + r_.uniform(-0.02, 0.02)});
     for (const auto& o : objs_)
       if (o.kind == a && o.name != ta.name) {
-        move_event(o, spot(o.radius, 0.18, 0.3, -0.24, 0.24));
+        move_event(o, spot(o.radius, 0.15, 0.27, -0.32, 0.32));
         break;
       }
     move_event(tb, {xw + (side > 0 ? 0.01 : 0) + gap, -side * 0.12 + r_.uniform(-0.02, 0.02)});
@@ -325,12 +335,14 @@ class Builder {
     // towards the camera and open to one side only; a box and a basket crowd the opening's
     // surroundings, so few views look in. The roof is high enough for a side grasp to lift.
     const double side = r_.index(2) ? 1.0 : -1.0;  // the opening faces +y or -y
-    const double depth = 0.22, width = 0.2, height = 0.3;
+    const double depth = 0.22, width = 0.2, height = 0.25;
     Occ s;
     s.name = "shelf";
     s.x = std::round(r_.uniform(0.36, 0.39) * 100) / 100;
     s.y = -side * 0.06;
-    s.radius = 0.15;
+    s.radius = 0.005;
+    s.hx = 0.5 * width;
+    s.hy = 0.5 * depth;
     std::ostringstream y;
     // yaw 90: the shelf's back (+x) faces +y; yaw -90: it faces -y.
     y << "type: shelf, size: [" << depth << ", " << width << ", " << height << "], thickness: 0.012, levels: 1"
@@ -344,31 +356,37 @@ class Builder {
       const double bx = s.x + 0.5 * width, by = open_y + side * 0.05;
       b << "type: box, size: [0.07, 0.08, 0.2], yaw: " << std::round(r_.uniform(-15, 15)) << ", position: [" << bx << ", "
         << by << "], material: " << occluder_material(static_cast<int>(seed_) + 2);
-      occluder("crate", b.str(), bx, by, 0.06);
+      occluder("crate", b.str(), bx, by, 0.05, 0.05);
     }
     {  // a basket behind the shelf, clutter in the views from the far side
       std::ostringstream b;
       const double bx = s.x + 0.5 * width + 0.07, by = s.y - side * 0.03;
       b << "type: basket, size: [0.1, 0.16, 0.12], thickness: 0.006, position: [" << bx << ", " << by
         << "], material: " << occluder_material(static_cast<int>(seed_) + 3);
-      occluder("basket", b.str(), bx, by, 0.08);
+      occluder("basket", b.str(), bx, by, 0.05, 0.08);
     }
     const std::vector<std::string> small{"ball", "can", "block", "pear"};
     const std::string k = small[r_.index(4)];
     int c = r_.index(8);
-    const double fy0 = side > 0 ? 0.0 : -kY, fy1 = side > 0 ? kY : 0.0;  // in front of the opening's side
+    const double fy0 = side > 0 ? 0.0 : -0.32, fy1 = side > 0 ? 0.32 : 0.0;  // in front of the opening's side
     for (int i = 0; i < 2; ++i) {
       Obj o = make_object(r_, k, kColours[c++ % 8], 0);
-      const auto p = spot(o.radius, 0.2, 0.3, -kY, kY);
+      const auto p = spot(o.radius, 0.15, 0.27, -0.32, 0.32);
       o.x = p.x();
       o.y = p.y();
       objs_.push_back(o);
     }
-    place(make_object(r_, r_.index(2) ? "mug" : "flower", kColours[c++ % 8], 0), 0.2, 0.3);
+    {
+      Obj o = make_object(r_, r_.index(2) ? "mug" : "flower", kColours[c++ % 8], 0);
+      const auto p = spot(o.radius, 0.15, 0.27, -0.32, 0.32);
+      o.x = p.x();
+      o.y = p.y();
+      objs_.push_back(o);
+    }
     const Obj target = obj(k, r_.index(2));
     move_event(target, {s.x, open_y - side * 0.09});  // deep inside: few views look in
     const Obj& other = objs_.back();
-    move_event(other, spot(other.radius, 0.2, 0.3, fy0, fy1));
+    move_event(other, spot(other.radius, 0.15, 0.3, fy0, fy1));
     query_about(0, false, false);
   }
 

@@ -222,6 +222,7 @@ SceneReach check_scene_reach(const std::filesystem::path& file, const ReachOptio
     for (const auto& c : grasp_candidates(t.box, arm.gripper.max_opening)) {
       ++r.grasps_tried;
       const std::string why = try_grasp(arm, safe, *scene, poses, t, c.grasp);
+      r.grasp_log.push_back(c.name + ": " + (why.empty() ? std::string("ok") : why));
       if (why.empty()) {
         if (r.grasp_found.empty()) r.grasp_found = c.name;
         ++r.grasps_feasible;
@@ -306,6 +307,8 @@ std::string format_reach(const SceneReach& s) {
         << q.top_view_pixels << " px";
     o << "\n";
     for (const auto& p : q.problems) o << "    problem: " << p << "\n";
+    if (q.grasps_feasible == 0)
+      for (const auto& g : q.grasp_log) o << "    grasp " << g << "\n";
   }
   return o.str();
 }

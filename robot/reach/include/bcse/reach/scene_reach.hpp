@@ -41,6 +41,7 @@ struct QueryReach {
   int grasps_tried = 0, grasps_feasible = 0;
   std::string grasp_found;         ///< the first feasible candidate ("top yaw 45", "side yaw 90")
   std::string grasp_failure;       ///< why the first candidate failed (when none is feasible)
+  std::vector<std::string> grasp_log;  ///< every candidate tried: "name: ok" or "name: reason"
   int views_tried = 0, views_seen = 0;  ///< reachable views with >= min_view_pixels
   std::size_t top_view_pixels = 0;
   int hemisphere_reachable = 0, hemisphere_showing = 0;
