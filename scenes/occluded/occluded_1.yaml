@@ -2,20 +2,20 @@
 name: occluded_1
 seed: 1
 fps: 15
-table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
-camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
+table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}
+camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0, 0]}
 occluders:
-  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.22], position: [0.6, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
-  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.22], position: [0.63, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_left, type: wall, size: [0.02, 0.16, 0.2], position: [0.31, 0.12], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_right, type: wall, size: [0.02, 0.16, 0.2], position: [0.32, -0.12], material: {color: [70, 140, 130], color2: [40, 95, 90], texture: checker, scale: 0.02}}
 objects:
-  - {name: green_mug, type: mug, radius: 0.045, height: 0.095, thickness: 0.006, mass: 0.25, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: dots, scale: 0.015}, position: [0.437356, 0.0994154], yaw: -94}
-  - {name: yellow_mug, type: mug, radius: 0.043, height: 0.09, thickness: 0.006, mass: 0.25, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: dots, scale: 0.015}, position: [0.52149, -0.208383], yaw: 14}
-  - {name: orange_can, type: cylinder, radius: 0.03, height: 0.1, mass: 0.2, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: stripes, scale: 0.02}, position: [0.528246, -0.0779526], yaw: 41}
-  - {name: purple_can, type: cylinder, radius: 0.03, height: 0.082, mass: 0.2, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: stripes, scale: 0.02}, position: [0.346236, -0.217637], yaw: -177}
+  - {name: blue_mug, type: mug, radius: 0.044, height: 0.09, thickness: 0.006, mass: 0.25, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: dots, scale: 0.015}, position: [0.250986, -0.283422], yaw: 133}
+  - {name: green_mug, type: mug, radius: 0.041, height: 0.096, thickness: 0.006, mass: 0.25, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: dots, scale: 0.015}, position: [0.17613, 0.128857], yaw: 132}
+  - {name: yellow_ball, type: sphere, radius: 0.025, mass: 0.1, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: checker, scale: 0.012}, position: [0.223835, -0.0173858], yaw: 35}
+  - {name: orange_ball, type: sphere, radius: 0.024, mass: 0.1, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: checker, scale: 0.012}, position: [0.237037, -0.130418], yaw: 136}
 events:
-  - {action: pick_and_place, object: green_mug, to: [0.68, 0.149]}
-  - {action: pick_and_place, object: yellow_mug, to: [0.309, -0.035]}
-  - {action: pick_and_place, object: orange_can, to: [0.7, -0.143]}
+  - {action: pick_and_place, object: blue_mug, to: [0.425, -0.123]}
+  - {action: pick_and_place, object: green_mug, to: [0.255, 0.304]}
+  - {action: pick_and_place, object: yellow_ball, to: [0.415, 0.132]}
 queries:
-  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: green_mug.handle, expect: hidden}
-  - {id: q2, instruction: "pick up the can that was moved last", target: orange_can, expect: hidden}
+  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: blue_mug.handle, expect: hidden}
+  - {id: q2, instruction: "pick up the ball that was moved last", target: yellow_ball, expect: hidden}

@@ -2,20 +2,20 @@
 name: occluded_2
 seed: 2
 fps: 15
-table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
-camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
+table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}
+camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0, 0]}
 occluders:
-  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.18], position: [0.64, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
-  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.18], position: [0.67, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_left, type: wall, size: [0.02, 0.16, 0.2], position: [0.32, 0.12], material: {color: [70, 140, 130], color2: [40, 95, 90], texture: checker, scale: 0.02}}
+  - {name: wall_right, type: wall, size: [0.02, 0.16, 0.2], position: [0.33, -0.12], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
 objects:
-  - {name: white_mug, type: mug, radius: 0.036, height: 0.097, thickness: 0.006, mass: 0.25, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: dots, scale: 0.015}, position: [0.352445, -0.0982332], yaw: 113}
-  - {name: pink_mug, type: mug, radius: 0.037, height: 0.097, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: dots, scale: 0.015}, position: [0.457916, 0.213479], yaw: 124}
-  - {name: red_can, type: cylinder, radius: 0.03, height: 0.106, mass: 0.2, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: stripes, scale: 0.02}, position: [0.313142, 0.0585533], yaw: 112}
-  - {name: blue_can, type: cylinder, radius: 0.03, height: 0.1, mass: 0.2, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: stripes, scale: 0.02}, position: [0.485914, -0.136095], yaw: 4}
+  - {name: blue_mug, type: mug, radius: 0.045, height: 0.09, thickness: 0.006, mass: 0.25, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: dots, scale: 0.015}, position: [0.256634, 0.305416], yaw: 125}
+  - {name: green_mug, type: mug, radius: 0.04, height: 0.096, thickness: 0.006, mass: 0.25, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: dots, scale: 0.015}, position: [0.180758, -0.114137], yaw: -173}
+  - {name: yellow_block, type: box, size: [0.048, 0.048, 0.048], mass: 0.12, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: checker, scale: 0.015}, position: [0.195516, 0.0940312], yaw: 61}
+  - {name: orange_block, type: box, size: [0.055, 0.055, 0.055], mass: 0.12, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: checker, scale: 0.015}, position: [0.151492, 0.19699], yaw: 20}
 events:
-  - {action: pick_and_place, object: pink_mug, to: [0.72, 0.148]}
-  - {action: pick_and_place, object: white_mug, to: [0.452, 0.052]}
-  - {action: pick_and_place, object: red_can, to: [0.74, -0.14]}
+  - {action: pick_and_place, object: blue_mug, to: [0.435, -0.117]}
+  - {action: pick_and_place, object: green_mug, to: [0.152, -0.279]}
+  - {action: pick_and_place, object: yellow_block, to: [0.425, 0.139]}
 queries:
-  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: pink_mug.handle, expect: hidden}
-  - {id: q2, instruction: "pick up the can that was moved last", target: red_can, expect: hidden}
+  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: blue_mug.handle, expect: hidden}
+  - {id: q2, instruction: "pick up the block that was moved last", target: yellow_block, expect: hidden}

@@ -2,20 +2,20 @@
 name: occluded_6
 seed: 6
 fps: 15
-table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
-camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
+table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}
+camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0, 0]}
 occluders:
-  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.2], position: [0.65, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
-  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.2], position: [0.68, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_left, type: wall, size: [0.02, 0.16, 0.21], position: [0.3, 0.12], material: {color: [70, 140, 130], color2: [40, 95, 90], texture: checker, scale: 0.02}}
+  - {name: wall_right, type: wall, size: [0.02, 0.16, 0.21], position: [0.31, -0.12], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
 objects:
-  - {name: orange_mug, type: mug, radius: 0.042, height: 0.093, thickness: 0.006, mass: 0.25, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: dots, scale: 0.015}, position: [0.427337, 0.0938566], yaw: 149}
-  - {name: purple_mug, type: mug, radius: 0.036, height: 0.081, thickness: 0.006, mass: 0.25, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: dots, scale: 0.015}, position: [0.30015, -0.175389], yaw: 74}
-  - {name: white_can, type: cylinder, radius: 0.03, height: 0.081, mass: 0.2, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: stripes, scale: 0.02}, position: [0.517169, -0.00813666], yaw: -15}
-  - {name: pink_can, type: cylinder, radius: 0.03, height: 0.107, mass: 0.2, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: stripes, scale: 0.02}, position: [0.36605, -0.0531948], yaw: -170}
+  - {name: purple_mug, type: mug, radius: 0.042, height: 0.088, thickness: 0.006, mass: 0.25, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: dots, scale: 0.015}, position: [0.167592, -0.188219], yaw: 121}
+  - {name: white_mug, type: mug, radius: 0.039, height: 0.087, thickness: 0.006, mass: 0.25, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: dots, scale: 0.015}, position: [0.179272, 0.0526422], yaw: -131}
+  - {name: pink_cup, type: cup, radius: 0.041, height: 0.095, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: stripes, scale: 0.015}, position: [0.223446, 0.196633], yaw: -158}
+  - {name: red_cup, type: cup, radius: 0.045, height: 0.09, thickness: 0.006, mass: 0.25, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: stripes, scale: 0.015}, position: [0.255063, -0.302807], yaw: -104}
 events:
-  - {action: pick_and_place, object: purple_mug, to: [0.73, 0.138]}
-  - {action: pick_and_place, object: orange_mug, to: [0.48, -0.191]}
-  - {action: pick_and_place, object: pink_can, to: [0.75, -0.13]}
+  - {action: pick_and_place, object: purple_mug, to: [0.405, 0.134]}
+  - {action: pick_and_place, object: white_mug, to: [0.163, 0.317]}
+  - {action: pick_and_place, object: pink_cup, to: [0.415, -0.102]}
 queries:
   - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: purple_mug.handle, expect: hidden}
-  - {id: q2, instruction: "pick up the can that was moved last", target: pink_can, expect: hidden}
+  - {id: q2, instruction: "pick up the cup that was moved last", target: pink_cup, expect: hidden}
