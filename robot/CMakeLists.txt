@@ -7,6 +7,7 @@ pkg_check_modules(BCSE_KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 
 add_library(bcse_robot SHARED
   src/collision_object.cpp
+  src/map_obstacles.cpp
   src/mesh_loader.cpp
   src/urdf_to_kdl.cpp
   src/robot_model.cpp

@@ -86,10 +86,10 @@ btCollisionShape* ShapeStore::make(const CollisionShape& s, bool movable) {
     }
     case T::Voxels: {
       if (s.vertices.empty() || s.voxel_size <= 0) throw std::runtime_error("voxels need centres and a size");
-      auto* cube = keep(std::make_unique<btBoxShape>(btVector3(1, 1, 1) * btScalar(0.5 * s.voxel_size)));
-      cube->setMargin(kShapeMargin);
-      auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(s.vertices.size()));
-      for (const auto& c : s.vertices) compound->addChildShape(btTransform(btQuaternion::getIdentity(), to_bt(c)), cube);
+      // Merged into boxes: a dense map has far fewer boxes than cells.
+      const auto boxes = merge_voxels(s);
+      auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(boxes.size()));
+      for (const auto& b : boxes) compound->addChildShape(to_bt(b.pose), make(b.shape, movable));
       return keep(std::move(compound));
     }
   }

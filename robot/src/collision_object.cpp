@@ -87,3 +87,55 @@ double CollisionShape::volume() const {
 }
 
 }  // namespace bcse::robot
+
+namespace bcse::robot {
+
+std::vector<CollisionObject> merge_voxels(const CollisionShape& s) {
+  std::vector<CollisionObject> out;
+  if (s.type != CollisionShape::Type::Voxels || s.vertices.empty() || !(s.voxel_size > 0)) return out;
+  const double v = s.voxel_size;
+  Vec3 lo = s.vertices.front();
+  for (const auto& c : s.vertices) lo = lo.cwiseMin(c);
+  std::vector<Eigen::Vector3i> ijk;
+  ijk.reserve(s.vertices.size());
+  Eigen::Vector3i n(1, 1, 1);
+  for (const auto& c : s.vertices) {
+    const Eigen::Vector3i k = ((c - lo) / v).array().round().cast<int>();
+    ijk.push_back(k);
+    n = n.cwiseMax(k + Eigen::Vector3i::Ones());
+  }
+  const std::size_t nx = std::size_t(n.x()), ny = std::size_t(n.y()), nz = std::size_t(n.z());
+  std::vector<char> cell(nx * ny * nz, 0);  // 1: to cover, 2: covered
+  auto at = [&](std::size_t x, std::size_t y, std::size_t z) -> char& { return cell[(z * ny + y) * nx + x]; };
+  for (const auto& k : ijk) at(std::size_t(k.x()), std::size_t(k.y()), std::size_t(k.z())) = 1;
+  for (std::size_t z = 0; z < nz; ++z)
+    for (std::size_t y = 0; y < ny; ++y)
+      for (std::size_t x = 0; x < nx; ++x) {
+        if (at(x, y, z) != 1) continue;
+        std::size_t x1 = x + 1, y1 = y + 1, z1 = z + 1;
+        while (x1 < nx && at(x1, y, z) == 1) ++x1;
+        auto row_free = [&](std::size_t yy, std::size_t zz) {
+          for (std::size_t xx = x; xx < x1; ++xx)
+            if (at(xx, yy, zz) != 1) return false;
+          return true;
+        };
+        while (y1 < ny && row_free(y1, z)) ++y1;
+        auto slab_free = [&](std::size_t zz) {
+          for (std::size_t yy = y; yy < y1; ++yy)
+            if (!row_free(yy, zz)) return false;
+          return true;
+        };
+        while (z1 < nz && slab_free(z1)) ++z1;
+        for (std::size_t zz = z; zz < z1; ++zz)
+          for (std::size_t yy = y; yy < y1; ++yy)
+            for (std::size_t xx = x; xx < x1; ++xx) at(xx, yy, zz) = 2;
+        const Vec3 size = v * Vec3(double(x1 - x), double(y1 - y), double(z1 - z));
+        Pose p = Pose::Identity();
+        // lo is the centre of voxel (0,0,0): its min corner is lo - v/2.
+        p.translation() = lo - Vec3::Constant(0.5 * v) + v * Vec3(double(x), double(y), double(z)) + 0.5 * size;
+        out.push_back({"", p, CollisionShape::box(size)});
+      }
+  return out;
+}
+
+}  // namespace bcse::robot

@@ -52,4 +52,9 @@ struct CollisionObject {
 
 using CollisionScene = std::vector<CollisionObject>;
 
+/// A Voxels shape as few boxes (greedy merge along x, then y, then z of the
+/// lattice the centres lie on), in the shape's frame: what Bullet checks, so a
+/// 1 cm map costs thousands of boxes rather than hundreds of thousands of cubes.
+std::vector<CollisionObject> merge_voxels(const CollisionShape& voxels);
+
 }  // namespace bcse::robot

@@ -1,0 +1,39 @@
+// A map's cells as collision objects for the arm, through the one shared
+// CollisionPolicy: what a MoveIt planning scene built from an octomap is.
+#pragma once
+
+#include <bcse/collision_policy.hpp>
+#include <bcse/robot/collision_object.hpp>
+#include <bcse/voxel_grid.hpp>
+
+#include <string>
+#include <vector>
+
+namespace bcse::robot {
+
+/// Object names (refusals read "link5 collides with occupied map space ...").
+inline constexpr const char* kOccupiedMapSpace = "occupied map space";
+inline constexpr const char* kUnknownMapSpace = "unknown map space";
+
+struct MapObstacles {
+  /// At most two Voxels objects in the base frame: occupied cells (block every
+  /// body) and unknown cells that block the gripper (kUnknownMapSpace).
+  CollisionScene objects;
+  /// Whether the unknown object blocks the arm's links too (the policy's
+  /// unknown_blocks_arm); when false the caller allows arm links to touch it.
+  bool unknown_blocks_arm = false;
+  std::size_t occupied_cells = 0, unknown_cells = 0;
+};
+
+struct MapObstacleOptions {
+  /// Unknown cells inside these boxes are free: space the arm itself has
+  /// occupied (a real arm's body carves its own path through unobserved space).
+  std::vector<OrientedBox3> known_free;
+  /// Cells inside these boxes are left out whatever their state (the object
+  /// between the fingers while grasping and lifting it).
+  std::vector<OrientedBox3> ignore;
+};
+
+MapObstacles map_obstacles(const VoxelGrid& grid, const CollisionPolicy& policy, const MapObstacleOptions& options = {});
+
+}  // namespace bcse::robot
