@@ -53,8 +53,8 @@ program:
       - if: valid
         then:
           - call: grasps.propose
-          - call: robot.grasp           # lifted (something), reason
-          - call: grasp_metric.check    # success (the target), grasped
+          - call: robot.grasp           # lifted (something), reason, collision
+          - call: grasp_metric.check    # success (the target), grasped, collided (truth)
         else:
           - call: fail.get
             out: {value: success}
@@ -68,4 +68,4 @@ program:
 result:
   success: success
   cause: reason
-  record: [target, cue, visible, point, valid, inside, distance, lifted, grasped, reason]
+  record: [target, cue, visible, point, valid, inside, distance, lifted, grasped, reason, collision, collided]

@@ -44,10 +44,10 @@ class ListDriver : public RobotDriver {
     return v;
   }
   RgbdFrame observe(Context&) override { return {}; }
-  std::optional<JointVector> reach_camera(const Pose&, Context&) override { return std::nullopt; }
-  MotionResult move_camera(const Pose&, Context&) override { return {false, "no arm"}; }
-  MotionResult move_joints(const std::vector<JointVector>&, Context&) override { return {false, "no arm"}; }
-  GraspResult grasp(const Grasp&, Context&) override { return {false, false, "no arm"}; }
+  std::optional<JointVector> reach_camera(const Pose&, const Map*, Context&) override { return std::nullopt; }
+  MotionResult move_camera(const Pose&, const Map*, Context&) override { return {false, "no arm"}; }
+  MotionResult move_joints(const std::vector<JointVector>&, const Map*, Context&) override { return {false, "no arm"}; }
+  GraspResult grasp(const Grasp&, const Map*, Context&) override { return {false, false, "no arm"}; }
   JointVector joints(Context&) override { return {}; }
   const GroundTruth* ground_truth() const override { return &truth_; }
 
@@ -85,6 +85,12 @@ Registry& registry() {
     r.add<ListDriver>({.type = "test.driver", .description = "episodes from a list", .params = {}});
     r.add<Judge>({.type = "test.judge",
                   .description = "judges the instruction",
+                  .params = {param_bool("peek", false, "read ground truth")},
+                  .ops = {{"judge", "", {in_port("instruction", "string", ""), out_port("ok", "bool", ""),
+                                         out_port("seed", "int", "")}}}});
+    // The same stage as an evaluation stage (the metric. namespace).
+    r.add<Judge>({.type = "metric.judge",
+                  .description = "judges the instruction, as a metric",
                   .params = {param_bool("peek", false, "read ground truth")},
                   .ops = {{"judge", "", {in_port("instruction", "string", ""), out_port("ok", "bool", ""),
                                          out_port("seed", "int", "")}}}});
@@ -166,6 +172,46 @@ TEST(Scheduler, GroundTruthReadersAreRecorded) {
   EXPECT_EQ(s.episodes[0].ground_truth_readers, std::vector<std::string>{"judge"});
   json r = json::parse(s.results_json);
   EXPECT_TRUE(r["episodes"][0]["used_ground_truth"].get<bool>());
+  EXPECT_EQ(r["episodes"][0]["method_ground_truth"], json::array({"judge"}));
+  EXPECT_EQ(r["episodes"][0]["evaluation_ground_truth"], json::array());
+}
+
+const char* kMetricPipeline = R"(bcse: 1
+name: scored
+stages:
+  robot: {plugin: test.driver}
+  method: {plugin: test.judge, params: {peek: PEEK}}
+  score: {plugin: metric.judge, params: {peek: true}}
+program:
+  - call: method.judge
+  - call: score.judge
+    out: {ok: ok2, seed: seed2}
+result:
+  success: ok
+)";
+
+TEST(Scheduler, MetricReadsOfGroundTruthAreEvaluationNotTheMethods) {
+  auto pipeline = [](const char* peek) {
+    std::string text = kMetricPipeline;
+    text.replace(text.find("PEEK"), 4, peek);
+    return text;
+  };
+  // Only the metric reads truth: the episode did not use ground truth.
+  Pipeline p = load_pipeline(write_temp("scored.yaml", pipeline("false")), registry());
+  RunSummary s = run_pipeline(p, registry(), {});
+  EXPECT_TRUE(s.episodes[0].ground_truth_readers.empty());
+  EXPECT_EQ(s.episodes[0].evaluation_ground_truth_readers, std::vector<std::string>{"score"});
+  json r = json::parse(s.results_json);
+  EXPECT_FALSE(r["episodes"][0]["used_ground_truth"].get<bool>());
+  EXPECT_EQ(r["episodes"][0]["method_ground_truth"], json::array());
+  EXPECT_EQ(r["episodes"][0]["evaluation_ground_truth"], json::array({"score"}));
+
+  // A method stage that reads it (an oracle) marks the episode.
+  Pipeline q = load_pipeline(write_temp("scored_oracle.yaml", pipeline("true")), registry());
+  json o = json::parse(run_pipeline(q, registry(), {}).results_json);
+  EXPECT_TRUE(o["episodes"][0]["used_ground_truth"].get<bool>());
+  EXPECT_EQ(o["episodes"][0]["method_ground_truth"], json::array({"method"}));
+  EXPECT_EQ(o["episodes"][0]["evaluation_ground_truth"], json::array({"score"}));
 }
 
 TEST(Scheduler, SameSeedSameBytesOtherSeedOtherDraws) {

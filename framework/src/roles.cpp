@@ -159,20 +159,36 @@ void GraspGenerator::run(std::string_view op, Io& io, Context& ctx) {
 }
 
 // ---- robot driver
+namespace {
+PortSpec map_port() {
+  return in_port("map", "Map", "map the arm must keep clear of (unbound: the arm and the table only)", true);
+}
+PortSpec collision_port() {
+  return out_port("collision", "bool", "the motion stopped at an unexpected contact (the arm is stopped)");
+}
+}  // namespace
+
 std::vector<OpSpec> RobotDriver::role_ops() {
   return {
       {"history", "the event-history video and the initial observation (its last frame)",
        {out_port("video", "Video", "history video"), out_port("initial", "RgbdFrame", "initial observation")}},
       {"observe", "an observation from the current camera pose", {out_port("frame", "RgbdFrame", "observation")}},
+      {"reach_camera", "whether the wrist camera can reach a view (a check; nothing moves)",
+       {in_port("view", "ViewCandidate", "target view"), map_port(),
+        out_port("reachable", "bool", "reachable on a collision-free path"),
+        out_port("joints", "JointVector", "the configuration (empty when not reachable)")}},
       {"move_camera", "move the wrist camera to a view (refused if unsafe)",
-       {in_port("view", "ViewCandidate", "target view"), out_port("moved", "bool", "whether the arm moved"),
-        out_port("reason", "string", "why it did not")}},
+       {in_port("view", "ViewCandidate", "target view"), map_port(),
+        out_port("moved", "bool", "whether the arm reached the view"),
+        out_port("reason", "string", "why it did not"), collision_port()}},
       {"grasp", "execute the first feasible grasp: approach, close, lift, hold",
-       {in_port("grasps", "GraspList", "grasps, best first"), out_port("lifted", "bool", "target held and lifted"),
-        out_port("reason", "string", "what happened")}},
+       {in_port("grasps", "GraspList", "grasps, best first"), map_port(),
+        out_port("lifted", "bool", "an object held and lifted"), out_port("reason", "string", "what happened"),
+        collision_port()}},
   };
 }
 void RobotDriver::run(std::string_view op, Io& io, Context& ctx) {
+  const Map* map = io.in_opt<Map>("map");
   if (op == "history") {
     Video v = history(ctx);
     if (v.frames.empty()) throw std::runtime_error("driver returned an empty history video");
@@ -180,20 +196,26 @@ void RobotDriver::run(std::string_view op, Io& io, Context& ctx) {
     io.out("video", std::move(v));
   } else if (op == "observe") {
     io.out("frame", observe(ctx));
+  } else if (op == "reach_camera") {
+    auto q = reach_camera(io.in<ViewCandidate>("view").T_base_camera, map, ctx);
+    io.out("reachable", q.has_value());
+    io.out("joints", q.value_or(JointVector{}));
   } else if (op == "move_camera") {
-    MotionResult r = move_camera(io.in<ViewCandidate>("view").T_base_camera, ctx);
+    MotionResult r = move_camera(io.in<ViewCandidate>("view").T_base_camera, map, ctx);
     io.out("moved", r.ok);
     io.out("reason", r.reason);
+    io.out("collision", r.collision);
   } else if (op == "grasp") {
     const auto& grasps = io.in<GraspList>("grasps");
     // Refused grasps (infeasible) fall through to the next; the first executed one counts.
     GraspResult r{false, false, "no grasp candidates"};
     for (const Grasp& g : grasps) {
-      r = grasp(g, ctx);
-      if (r.executed) break;
+      r = grasp(g, map, ctx);
+      if (r.executed || r.collision) break;
     }
     io.out("lifted", r.lifted);
     io.out("reason", r.reason);
+    io.out("collision", r.collision);
   } else {
     unknown_op(role, op);
   }

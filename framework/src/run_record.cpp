@@ -31,7 +31,8 @@ json episode_json(const EpisodeResult& e, bool with_timing) {
             {"status", status_name(e.status)},
             {"cause", e.cause},
             {"used_ground_truth", !e.ground_truth_readers.empty()},
-            {"ground_truth_readers", e.ground_truth_readers},
+            {"method_ground_truth", e.ground_truth_readers},
+            {"evaluation_ground_truth", e.evaluation_ground_truth_readers},
             {"values", json::parse(e.values_json)}};
   json steps = json::array();
   for (const auto& s : e.steps) {

@@ -30,9 +30,15 @@ std::uint64_t splitmix(std::uint64_t x) {
 
 struct Episode;
 
+/// Who read ground truth in an episode: method stages, evaluation (metric) stages.
+struct TruthReaders {
+  std::set<std::string> method, evaluation;
+};
+
 class StageContext : public Context {
  public:
-  StageContext(std::string name, std::uint64_t run_seed) : name_(std::move(name)), run_seed_(run_seed) {}
+  StageContext(std::string name, std::uint64_t run_seed, bool evaluation)
+      : name_(std::move(name)), run_seed_(run_seed), evaluation_(evaluation) {}
   const std::string& instance_name() const override { return name_; }
   std::uint64_t seed() const override { return splitmix(fnv1a(name_, run_seed_ ^ splitmix(episode_index_ + 1))); }
   void log(LogLevel level, std::string_view msg) const override {
@@ -45,12 +51,12 @@ class StageContext : public Context {
   fs::path output_dir() const override { return out_dir_; }
   const GroundTruth* ground_truth() override {
     const GroundTruth* gt = driver_ ? driver_->ground_truth() : nullptr;
-    if (gt && gt_readers_) gt_readers_->insert(name_);
+    if (gt && gt_readers_) (evaluation_ ? gt_readers_->evaluation : gt_readers_->method).insert(name_);
     return gt;
   }
   RobotDriver* robot() override { return driver_; }
 
-  void begin(int episode_index, fs::path out, std::set<std::string>* readers) {
+  void begin(int episode_index, fs::path out, TruthReaders* readers) {
     episode_index_ = static_cast<std::uint64_t>(episode_index);
     out_dir_ = std::move(out);
     gt_readers_ = readers;
@@ -60,9 +66,10 @@ class StageContext : public Context {
  private:
   std::string name_;
   std::uint64_t run_seed_;
+  bool evaluation_ = false;
   std::uint64_t episode_index_ = 0;
   fs::path out_dir_;
-  std::set<std::string>* gt_readers_ = nullptr;
+  TruthReaders* gt_readers_ = nullptr;
   RobotDriver* driver_ = nullptr;
 };
 
@@ -182,8 +189,8 @@ RunSummary run_pipeline(const Pipeline& p, const Registry& registry, const RunOp
   std::string driver_name;
   for (const auto& d : p.stages) {
     if (!d.type) throw SetupError("stage '" + d.name + "' was not validated");
-    Instance i{&d, nullptr, std::make_unique<StageContext>(d.name, opt.seed)};
-    std::set<std::string> no_readers;
+    Instance i{&d, nullptr, std::make_unique<StageContext>(d.name, opt.seed, is_evaluation_stage(d.type->spec.type))};
+    TruthReaders no_readers;
     i.ctx->begin(0, opt.out_dir, &no_readers);
     try {
       i.stage = d.type->factory();
@@ -220,7 +227,7 @@ RunSummary run_pipeline(const Pipeline& p, const Registry& registry, const RunOp
     EpisodeResult r;
     r.spec = episodes[k];
     r.spec.index = static_cast<int>(k);
-    std::set<std::string> readers;
+    TruthReaders readers;
     fs::path ep_dir = opt.out_dir.empty() ? fs::path() : opt.out_dir / ("episode-" + std::to_string(k));
     if (!ep_dir.empty()) fs::create_directories(ep_dir);
     auto t0 = Clock::now();
@@ -251,7 +258,8 @@ RunSummary run_pipeline(const Pipeline& p, const Registry& registry, const RunOp
       r.cause = e.what();
     }
     r.millis = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    r.ground_truth_readers.assign(readers.begin(), readers.end());
+    r.ground_truth_readers.assign(readers.method.begin(), readers.method.end());
+    r.evaluation_ground_truth_readers.assign(readers.evaluation.begin(), readers.evaluation.end());
     nlohmann::json vals = nlohmann::json::object();
     for (const auto& [name, loc] : p.record) {
       auto it = interp.values.find(name);

@@ -33,6 +33,9 @@ class BCSE_API GroundTruth {
   virtual std::optional<Pose> instance_pose(int instance_id, double stamp) const = 0;
   /// What the last grasp lifted ("object", "object.part" or empty).
   virtual std::string grasped() const = 0;
+  /// What the arm hit when a motion stopped at an unexpected contact this episode
+  /// ("link5 with wall", "gripper_finger_l with red_mug.handle"), empty if nothing.
+  virtual std::string collided() const { return {}; }
 };
 
 }  // namespace bcse

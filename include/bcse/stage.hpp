@@ -55,6 +55,12 @@ struct StageSpec {
   std::vector<std::string> requires_features{};
 };
 
+/// Evaluation stages score the method; they are not part of it. A stage is one
+/// when its type is in the `metric.` namespace ("metric.grasp"): its ground-truth
+/// reads are recorded as evaluation, not as the method's (run record:
+/// `evaluation_ground_truth` vs `method_ground_truth`).
+inline bool is_evaluation_stage(std::string_view type) { return type.substr(0, 7) == "metric."; }
+
 /// One episode: a scene (or recording) and one query on it.
 struct EpisodeSpec {
   std::string scene;        ///< path of the scene file or recording folder; empty if none

@@ -34,8 +34,7 @@ MapObstacles map_obstacles(const VoxelGrid& grid, const CollisionPolicy& policy,
   std::vector<Vec3> occupied, unknown;
   for (std::size_t i = 0; i < L.size(); ++i) {
     const Cell c = grid.cells[i];
-    if (c == Cell::Free || ignored[i]) continue;
-    if (c == Cell::Unknown && free[i]) continue;
+    if (c == Cell::Free || ignored[i] || free[i]) continue;
     const Vec3 p = L.center(std::int64_t(i));
     // Occupied blocks everything; unknown is tested as the gripper sees it.
     if (c == Cell::Occupied) {

@@ -74,7 +74,7 @@ TEST(MapObstacles, PolicyDecidesWhatBlocks) {
   EXPECT_EQ(outside.occupied_cells, m.occupied_cells);
   EXPECT_TRUE(outside.unknown_blocks_arm);
 
-  // Where the arm has been, unknown is free; an ignored box drops every state.
+  // Where the arm has been, and inside an ignored box, nothing blocks.
   OrientedBox3 swept;
   swept.center = Vec3(0.2 + 0.30, -0.2 + 0.325, 0.025);  // x 20..39, y 25..39 (the whole slab)
   swept.extents = Vec3(0.2, 0.151, 0.1);
@@ -85,8 +85,9 @@ TEST(MapObstacles, PolicyDecidesWhatBlocks) {
   EXPECT_EQ(carved.unknown_cells, 0u);
   EXPECT_EQ(carved.occupied_cells, 0u);
   EXPECT_TRUE(carved.objects.empty());
-  const MapObstacles free_only = map_obstacles(g, policy, {{held}, {}});
-  EXPECT_EQ(free_only.occupied_cells, m.occupied_cells) << "known-free space never clears occupied cells";
+  const MapObstacles half = map_obstacles(g, policy, {{held}, {}});
+  EXPECT_EQ(half.occupied_cells, 0u);
+  EXPECT_EQ(half.unknown_cells, m.unknown_cells);
 }
 
 TEST(MapObstacles, CheckerSeesTheMergedCellsAndNamesMapSpace) {

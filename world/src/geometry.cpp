@@ -147,4 +147,60 @@ Eigen::AlignedBox3d bounds(const Primitive& p) {
   return out;
 }
 
+std::vector<Solid> solids(const Primitive& p) {
+  using K = Solid::Kind;
+  std::vector<Solid> out;
+  auto piece = [&](K kind, const Pose& local) -> Solid& {
+    out.push_back({});
+    out.back().kind = kind;
+    out.back().local = local;
+    return out.back();
+  };
+  switch (p.kind) {
+    case PrimitiveKind::Box: piece(K::Box, p.local).size = p.extents; break;
+    case PrimitiveKind::Cylinder: {
+      Solid& s = piece(K::Cylinder, p.local);
+      s.radius = p.radius;
+      s.length = p.height;
+      break;
+    }
+    case PrimitiveKind::Sphere: piece(K::Sphere, p.local).radius = p.radius; break;
+    case PrimitiveKind::Capsule: {
+      Solid& s = piece(K::Capsule, p.local);
+      s.radius = p.radius;
+      s.length = std::max(1e-4, p.height - 2 * p.radius);
+      break;
+    }
+    case PrimitiveKind::Tube: {
+      constexpr int kStaves = 16;
+      const double h = p.height, t = std::max(1e-3, p.thickness), r_mid = p.radius - 0.5 * t;
+      Pose floor = p.local;
+      floor.translation() += p.local.linear() * Vec3(0, 0, -0.5 * h + 0.5 * t);
+      Solid& f = piece(K::Cylinder, floor);
+      f.radius = p.radius;
+      f.length = t;
+      f.margin = 0.001;
+      const double chord = 2.0 * p.radius * std::tan(std::numbers::pi / kStaves) * 1.05;
+      for (int k = 0; k < kStaves; ++k) {
+        const double a = 2.0 * std::numbers::pi * k / kStaves;
+        Pose stave = p.local;
+        stave.linear() = p.local.linear() * Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix();
+        stave.translation() += stave.linear() * Vec3(r_mid, 0, 0);
+        Solid& s = piece(K::Box, stave);
+        s.size = Vec3(t, chord, h);
+        s.margin = 0.001;
+      }
+      break;
+    }
+    case PrimitiveKind::Mesh: {
+      if (!p.mesh || p.mesh->vertices.size() < 4) break;
+      Solid& s = piece(K::Mesh, p.local);
+      s.mesh = p.mesh;
+      s.margin = 0.001;
+      break;
+    }
+  }
+  return out;
+}
+
 }  // namespace bcse::world

@@ -52,55 +52,40 @@ struct PhysicsWorld::Impl {
     return s;
   }
 
+  // Bullet shapes of a primitive's solids (world::solids: the decomposition the
+  // robot's collision scenes use too).
   void add_primitive(btCompoundShape& c, const Primitive& p, bool is_static) {
-    const btTransform T = to_bt(p.local);
-    switch (p.kind) {
-      case PrimitiveKind::Box:
-        c.addChildShape(T, keep(new btBoxShape(btVector3(0.5 * p.extents.x(), 0.5 * p.extents.y(), 0.5 * p.extents.z())), 0.002));
-        break;
-      case PrimitiveKind::Cylinder:
-        c.addChildShape(T, keep(new btCylinderShapeZ(btVector3(p.radius, p.radius, 0.5 * p.height)), 0.002));
-        break;
-      case PrimitiveKind::Sphere:
-        c.addChildShape(T, keep(new btSphereShape(p.radius), 0.002));
-        break;
-      case PrimitiveKind::Capsule:
-        c.addChildShape(T, keep(new btCapsuleShapeZ(p.radius, std::max(1e-4, p.height - 2 * p.radius)), 0.002));
-        break;
-      case PrimitiveKind::Tube: {
-        // Floor disc plus 16 wall staves: an open cup Bullet can hold things in.
-        const double h = p.height, t = p.thickness, rmid = p.radius - 0.5 * t;
-        btTransform floor(btQuaternion::getIdentity(), btVector3(0, 0, -0.5 * h + 0.5 * t));
-        c.addChildShape(T * floor, keep(new btCylinderShapeZ(btVector3(p.radius, p.radius, 0.5 * t)), 0.001));
-        const int n = 16;
-        const double w = 2 * p.radius * std::tan(std::numbers::pi / n);
-        for (int i = 0; i < n; ++i) {
-          const double a = 2 * std::numbers::pi * i / n;
-          btTransform s(btQuaternion(btVector3(0, 0, 1), a), btVector3(rmid * std::cos(a), rmid * std::sin(a), 0));
-          c.addChildShape(T * s, keep(new btBoxShape(btVector3(0.5 * t, 0.5 * w, 0.5 * h)), 0.001));
-        }
-        break;
-      }
-      case PrimitiveKind::Mesh: {
-        if (!p.mesh) break;
-        if (is_static) {
-          auto tm = std::make_unique<btTriangleMesh>();
-          for (const auto& tri : p.mesh->triangles) {
-            const auto& a = p.mesh->vertices[tri[0]];
-            const auto& b = p.mesh->vertices[tri[1]];
-            const auto& d = p.mesh->vertices[tri[2]];
-            tm->addTriangle(btVector3(a.x(), a.y(), a.z()), btVector3(b.x(), b.y(), b.z()), btVector3(d.x(), d.y(), d.z()));
+    for (const Solid& s : solids(p)) {
+      const btTransform T = to_bt(s.local);
+      switch (s.kind) {
+        case Solid::Kind::Box:
+          c.addChildShape(T, keep(new btBoxShape(btVector3(0.5 * s.size.x(), 0.5 * s.size.y(), 0.5 * s.size.z())), s.margin));
+          break;
+        case Solid::Kind::Cylinder:
+          c.addChildShape(T, keep(new btCylinderShapeZ(btVector3(s.radius, s.radius, 0.5 * s.length)), s.margin));
+          break;
+        case Solid::Kind::Sphere: c.addChildShape(T, keep(new btSphereShape(s.radius), s.margin)); break;
+        case Solid::Kind::Capsule: c.addChildShape(T, keep(new btCapsuleShapeZ(s.radius, s.length), s.margin)); break;
+        case Solid::Kind::Mesh: {
+          if (is_static) {
+            auto tm = std::make_unique<btTriangleMesh>();
+            for (const auto& tri : s.mesh->triangles) {
+              const auto& a = s.mesh->vertices[tri[0]];
+              const auto& b = s.mesh->vertices[tri[1]];
+              const auto& d = s.mesh->vertices[tri[2]];
+              tm->addTriangle(btVector3(a.x(), a.y(), a.z()), btVector3(b.x(), b.y(), b.z()), btVector3(d.x(), d.y(), d.z()));
+            }
+            c.addChildShape(T, keep(new btBvhTriangleMeshShape(tm.get(), true), s.margin));
+            meshes.push_back(std::move(tm));
+          } else {
+            auto* hull = new btConvexHullShape();
+            for (const auto& v : s.mesh->vertices) hull->addPoint(btVector3(v.x(), v.y(), v.z()), false);
+            hull->recalcLocalAabb();
+            hull->optimizeConvexHull();
+            c.addChildShape(T, keep(hull, s.margin));
           }
-          c.addChildShape(T, keep(new btBvhTriangleMeshShape(tm.get(), true), 0.001));
-          meshes.push_back(std::move(tm));
-        } else {
-          auto* hull = new btConvexHullShape();
-          for (const auto& v : p.mesh->vertices) hull->addPoint(btVector3(v.x(), v.y(), v.z()), false);
-          hull->recalcLocalAabb();
-          hull->optimizeConvexHull();
-          c.addChildShape(T, keep(hull, 0.001));
+          break;
         }
-        break;
       }
     }
   }

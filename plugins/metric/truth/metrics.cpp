@@ -37,7 +37,9 @@ StageSpec GraspSuccess::spec() {
           .ops = {{"check", "score the episode's grasp",
                    {in_port("lifted", "bool", "the driver held and lifted something"),
                     out_port("success", "bool", "the target was lifted"),
-                    out_port("grasped", "string", "what was lifted (\"object\" or \"object.part\"), empty if nothing")}}}};
+                    out_port("grasped", "string", "what was lifted (\"object\" or \"object.part\"), empty if nothing"),
+                    out_port("collided", "string",
+                             "what an unexpected contact of the arm hit this episode (\"link5 with wall\"), empty if nothing")}}}};
 }
 
 bool GraspSuccess::matches(const std::string& target, const std::string& grasped) {
@@ -53,6 +55,7 @@ void GraspSuccess::run(std::string_view, Io& io, Context& ctx) {
   const std::string grasped = io.in<bool>("lifted") ? gt->grasped() : std::string();
   io.out("success", matches(gt->target(), grasped));
   io.out("grasped", grasped);
+  io.out("collided", gt->collided());
 }
 
 static void register_stages(Registrar& r) {

@@ -75,15 +75,15 @@ std::string ReplayRobotDriver::refusal(const char* command, const Context& ctx) 
          ": it serves recorded frames and cannot move a robot";
 }
 
-std::optional<JointVector> ReplayRobotDriver::reach_camera(const Pose&, Context&) { return std::nullopt; }
+std::optional<JointVector> ReplayRobotDriver::reach_camera(const Pose&, const Map*, Context&) { return std::nullopt; }
 
-MotionResult ReplayRobotDriver::move_camera(const Pose&, Context& ctx) { return {false, refusal("move_camera", ctx)}; }
+MotionResult ReplayRobotDriver::move_camera(const Pose&, const Map*, Context& ctx) { return {false, refusal("move_camera", ctx)}; }
 
-MotionResult ReplayRobotDriver::move_joints(const std::vector<JointVector>&, Context& ctx) {
+MotionResult ReplayRobotDriver::move_joints(const std::vector<JointVector>&, const Map*, Context& ctx) {
   return {false, refusal("move_joints", ctx)};
 }
 
-GraspResult ReplayRobotDriver::grasp(const Grasp&, Context& ctx) { return {false, false, refusal("grasp", ctx)}; }
+GraspResult ReplayRobotDriver::grasp(const Grasp&, const Map*, Context& ctx) { return {false, false, refusal("grasp", ctx)}; }
 
 JointVector ReplayRobotDriver::joints(Context&) { return {}; }
 

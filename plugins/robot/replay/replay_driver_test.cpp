@@ -66,8 +66,8 @@ TEST(ReplayDriver, RefusesMotionAndGraspsNamingTheDriver) {
   auto grasped = h.run("grasp", {{"grasps", Value::make(GraspList{Grasp{}})}});
   EXPECT_FALSE(grasped.at("lifted").as<bool>());
   EXPECT_NE(grasped.at("reason").as<std::string>().find("refuses grasp"), std::string::npos);
-  EXPECT_FALSE(d.reach_camera(view.T_base_camera, h.context()).has_value());
-  EXPECT_FALSE(d.move_joints({{0.0, 0.1}}, h.context()).ok);
+  EXPECT_FALSE(d.reach_camera(view.T_base_camera, nullptr, h.context()).has_value());
+  EXPECT_FALSE(d.move_joints({{0.0, 0.1}}, nullptr, h.context()).ok);
   EXPECT_EQ(d.ground_truth(), nullptr);
   fs::remove_all(dir);
 }

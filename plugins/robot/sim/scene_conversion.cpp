@@ -2,62 +2,31 @@
 
 #include <bcse/world/geometry.hpp>
 
-#include <cmath>
 #include <limits>
-#include <numbers>
 
 namespace bcse::robot_sim {
 
 using robot::CollisionObject;
 using robot::CollisionShape;
 
-namespace {
-
-constexpr int kTubeSlabs = 16;
-
-Pose shifted(const Pose& base, const Vec3& offset) {
-  Pose p = base;
-  p.translation() += base.linear() * offset;
-  return p;
-}
-
-}  // namespace
-
 std::vector<CollisionObject> to_shapes(const world::Primitive& p, const std::string& name, bool movable) {
-  using K = world::PrimitiveKind;
+  using K = world::Solid::Kind;
   std::vector<CollisionObject> out;
-  switch (p.kind) {
-    case K::Box: out.push_back({name, p.local, CollisionShape::box(p.extents)}); break;
-    case K::Cylinder: out.push_back({name, p.local, CollisionShape::cylinder(p.radius, p.height)}); break;
-    case K::Sphere: out.push_back({name, p.local, CollisionShape::sphere(p.radius)}); break;
-    case K::Capsule:
-      out.push_back({name, p.local, CollisionShape::capsule(p.radius, std::max(1e-4, p.height - 2 * p.radius))});
-      break;
-    case K::Tube: {
-      const double h = p.height, t = std::max(1e-3, p.thickness), r_mid = p.radius - 0.5 * t;
-      out.push_back({name, shifted(p.local, Vec3(0, 0, -0.5 * h + 0.5 * t)), CollisionShape::cylinder(p.radius, t)});
-      // Slabs a little wider than the chord so that the ring has no gaps.
-      const double chord = 2.0 * p.radius * std::tan(std::numbers::pi / kTubeSlabs) * 1.05;
-      for (int k = 0; k < kTubeSlabs; ++k) {
-        const double a = 2.0 * std::numbers::pi * k / kTubeSlabs;
-        Pose slab = p.local;
-        slab.linear() = p.local.linear() * Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix();
-        slab.translation() += slab.linear() * Vec3(r_mid, 0, 0);
-        out.push_back({name, slab, CollisionShape::box({t, chord, h})});
+  for (const world::Solid& s : world::solids(p)) {
+    switch (s.kind) {
+      case K::Box: out.push_back({name, s.local, CollisionShape::box(s.size)}); break;
+      case K::Cylinder: out.push_back({name, s.local, CollisionShape::cylinder(s.radius, s.length)}); break;
+      case K::Sphere: out.push_back({name, s.local, CollisionShape::sphere(s.radius)}); break;
+      case K::Capsule: out.push_back({name, s.local, CollisionShape::capsule(s.radius, s.length)}); break;
+      case K::Mesh: {
+        std::vector<Vec3> v;
+        v.reserve(s.mesh->vertices.size());
+        for (const auto& x : s.mesh->vertices) v.push_back(x.cast<double>());
+        out.push_back({name, s.local,
+                       movable ? CollisionShape::convex_mesh(std::move(v))
+                               : CollisionShape::triangle_mesh(std::move(v), s.mesh->triangles)});
+        break;
       }
-      break;
-    }
-    case K::Mesh: {
-      if (!p.mesh || p.mesh->vertices.size() < 4) break;
-      std::vector<Vec3> v;
-      v.reserve(p.mesh->vertices.size());
-      for (const auto& x : p.mesh->vertices) v.push_back(x.cast<double>());
-      if (movable) {
-        out.push_back({name, p.local, CollisionShape::convex_mesh(std::move(v))});
-      } else {
-        out.push_back({name, p.local, CollisionShape::triangle_mesh(std::move(v), p.mesh->triangles)});
-      }
-      break;
     }
   }
   return out;

@@ -11,9 +11,10 @@
 
 namespace bcse::robot_sim {
 
-/// A primitive as robot shapes in its body's frame (a tube becomes a floor and
-/// a ring of wall slabs, so a finger can enter a cup). `movable` bodies get
-/// convex hulls for meshes.
+/// A primitive as robot shapes in its body's frame: world::solids (the one
+/// decomposition the world's physics uses too; a tube becomes a floor and a
+/// ring of wall staves, so a finger can enter a cup), mapped one to one.
+/// `movable` bodies get convex hulls for meshes.
 std::vector<robot::CollisionObject> to_shapes(const world::Primitive& p, const std::string& name, bool movable);
 
 /// Every body at `poses` (one per scene body), named after the body.

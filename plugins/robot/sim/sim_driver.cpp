@@ -2,7 +2,10 @@
 
 #include "scene_conversion.hpp"
 
+#include <bcse/roles/mapping.hpp>
+
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <numbers>
 #include <sstream>
@@ -40,8 +43,9 @@ std::vector<fs::path> scene_files(const fs::path& p) {
 StageSpec SimRobotDriver::spec() {
   return {
       .type = "robot_driver.sim",
-      .description = "6-DoF arm with parallel gripper and wrist D435i in the simulated world: collision-checked "
-                     "IK and joint paths against the world's true geometry, Bullet grasp execution",
+      .description = "6-DoF arm with parallel gripper and wrist D435i in the simulated world: IK and joint paths "
+                     "planned against the arm, the table and the map it is given, executed in the true world "
+                     "(an unexpected contact stops the arm), Bullet grasp execution",
       .params = {
           param_path("scene", "", "scene file or folder of scene files; empty: the built-in default scene"),
           param_path("urdf", "", "robot URDF; empty: the project's arm (robot/models/bcse_arm.urdf)"),
@@ -56,6 +60,8 @@ StageSpec SimRobotDriver::spec() {
           param_double("finger_force", 20.0, 1.0, 50.0, "closing force per finger (N)"),
           param_double("history_speed", 1.0, 0.1, 10.0, ">1 plays the person's motions faster (fewer frames)"),
           param_bool("render_noise", true, "D435-like depth noise and holes"),
+          param_bool("unknown_blocks_arm", false,
+                     "unknown map space inside the map's bounds blocks the arm's links too, not only the gripper"),
           param_bool("adapt_observation_pose", true,
                      "when the scene's camera pose is out of reach, use the nearest reachable one looking at the "
                      "same point (logged); false: fail the episode"),
@@ -82,7 +88,11 @@ void SimRobotDriver::configure(const Params& p, Context& ctx) {
   history_speed_ = p.get_double("history_speed");
   render_noise_ = p.get_bool("render_noise");
   adapt_observation_ = p.get_bool("adapt_observation_pose");
+  unknown_blocks_arm_ = p.get_bool("unknown_blocks_arm");
   checker_ = std::make_shared<robot::CollisionChecker>(model_, checker_options_);
+  robot::CollisionCheckerOptions contact = checker_options_;
+  contact.padding = 0;  // execution: touching is what counts
+  truth_ = std::make_unique<robot::CollisionChecker>(model_, contact);
   for (const auto& [a, b] : checker_->zero_pose_self_collisions()) {
     ctx.log(LogLevel::Warn, "robot model: " + a + " and " + b + " collide at the zero pose");
   }
@@ -105,8 +115,70 @@ std::vector<EpisodeSpec> SimRobotDriver::episodes(const std::string& scene, Cont
 
 std::vector<Pose> SimRobotDriver::world_poses() const { return world_->poses(); }
 
-void SimRobotDriver::sync_checker_scene() {
-  checker_->set_scene(collision_scene(*scene_, world_poses(), held_));
+void SimRobotDriver::sync_truth_scene() { truth_->set_scene(collision_scene(*scene_, world_poses(), held_)); }
+
+void SimRobotDriver::use_planning_scene(const Map* map, const std::vector<OrientedBox3>& ignore) {
+  PlanningKey key{map, map ? map->revision() : 0, map ? swept_.size() : 0, !ignore.empty()};
+  if (ignore.empty() && planning_key_ && *planning_key_ == key) return;  // cached by map revision
+  robot::CollisionScene scene = known_;
+  if (map) {
+    const CollisionPolicy policy{map->bounds(), unknown_blocks_arm_};
+    robot::MapObstacleOptions o;
+    // A cell the arm's boxes (with the safety distance) touch was swept, not only one whose centre they hold.
+    const double grow = 2 * (checker_options_.padding + map->voxel_size());
+    o.known_free = swept_;
+    for (auto& b : o.known_free) b.extents.array() += grow;
+    o.ignore = ignore;
+    auto obstacles = robot::map_obstacles(map->grid(), policy, o);
+    scene.insert(scene.end(), obstacles.objects.begin(), obstacles.objects.end());
+  }
+  checker_->set_scene(scene);
+  planning_key_ = ignore.empty() ? std::optional<PlanningKey>(key) : std::nullopt;
+}
+
+OrientedBox3 SimRobotDriver::between_fingers(const Grasp& g, const Map& map) const {
+  // The finger boxes' span along the approach, the opening plus a voxel each side.
+  const double v = map.voxel_size();
+  OrientedBox3 b;
+  b.rotation = g.T_base_grasp.linear();
+  b.center = g.T_base_grasp * Vec3(0, 0, gripper_.finger_centre_z);
+  b.extents = Vec3(gripper_.finger_size.x() + 2 * v, g.width + 2 * v, gripper_.finger_size.z() + 2 * v);
+  return b;
+}
+
+void SimRobotDriver::apply_allowances() {
+  checker_->clear_allowed_contacts();
+  if (!unknown_blocks_arm_) {
+    for (const auto& l : model_->link_names())
+      if (std::find(kGripperLinks.begin(), kGripperLinks.end(), l) == kGripperLinks.end())
+        checker_->allow_contact(l, robot::kUnknownMapSpace);
+  }
+}
+
+void SimRobotDriver::remember_swept(const std::vector<JointVector>& path) {
+  // Space the arm's body has been in holds nothing (else the motion would have
+  // stopped): map cells there are free. Sampled every ~0.1 rad.
+  const auto names = model_->link_names();
+  for (size_t k = 0; k < path.size(); ++k) {
+    const JointVector& q = path[k];
+    if (!last_swept_.empty() && k + 1 < path.size()) {
+      double d = 0;
+      for (size_t j = 0; j < q.size(); ++j) d = std::max(d, std::abs(q[j] - last_swept_[j]));
+      if (d < 0.1) continue;
+    }
+    last_swept_ = q;
+    const auto poses = model_->fk_all(q, checker_->gripper_value());
+    for (const auto& g : model_->collision_geometry()) {
+      const auto it = std::find(names.begin(), names.end(), g.link);
+      if (it == names.end()) continue;
+      const Pose& T = poses[static_cast<size_t>(it - names.begin())];
+      for (const auto& o : g.shapes) {
+        if (o.shape.type != robot::CollisionShape::Type::Box) continue;
+        const Pose P = T * o.pose;
+        swept_.push_back({P.translation(), P.linear(), o.shape.size});
+      }
+    }
+  }
 }
 
 void SimRobotDriver::reset(const EpisodeSpec& episode, Context& ctx) {
@@ -119,10 +191,26 @@ void SimRobotDriver::reset(const EpisodeSpec& episode, Context& ctx) {
   held_.assign(scene_->bodies.size(), false);
   clock_ = 0;
   frames_rendered_ = 0;
-  checker_->clear_allowed_contacts();
+  // The robot knows the table it stands at; everything else only through a map.
+  known_.clear();
+  for (size_t i = 0; i < scene_->bodies.size(); ++i) {
+    if (scene_->bodies[i].kind != world::BodyKind::Table) continue;
+    for (auto& o : collision_scene(*scene_, world_->poses(), {})) {
+      if (o.name != scene_->bodies[i].name) continue;
+      o.name = "table";
+      known_.push_back(std::move(o));
+    }
+  }
+  planning_key_.reset();
+  swept_.clear();
+  last_swept_.clear();
+  stopped_ = false;
   checker_->set_gripper_value(model_->gripper_open_value());
-  sync_checker_scene();
+  truth_->set_gripper_value(model_->gripper_open_value());
+  use_planning_scene(nullptr);
+  apply_allowances();
   arm_ = std::make_unique<robot::SafeArm>(model_, checker_, q_obs, nullptr, motion_);
+  remember_swept({q_obs});
 
   // The history video: the arm holds the observation pose while the person acts.
   world::HistoryOptions h;
@@ -139,8 +227,8 @@ void SimRobotDriver::reset(const EpisodeSpec& episode, Context& ctx) {
   }
   history_ = played;
   clock_ = history_->video.frames.empty() ? 0.0 : history_->video.frames.back()->stamp;
-  truth_ = std::make_unique<SimGroundTruth>(scene_, history_, episode_.query);
-  sync_checker_scene();  // objects moved during the history
+  ground_truth_ = std::make_unique<SimGroundTruth>(scene_, history_, episode_.query);
+  sync_truth_scene();  // objects moved during the history
 }
 
 JointVector SimRobotDriver::observation_configuration(Context& ctx, const std::string& file) {
@@ -218,42 +306,102 @@ RgbdFrame SimRobotDriver::observe(Context&) {
   f.depth = std::move(r.depth);
   f.intrinsics = scene_->intrinsics;
   f.T_base_camera = T;
-  truth_->add_observation(f.stamp, std::move(r.instance), std::move(r.part));
+  ground_truth_->add_observation(f.stamp, std::move(r.instance), std::move(r.part));
   return f;
 }
 
-std::optional<JointVector> SimRobotDriver::reach_camera(const Pose& T_base_camera, Context&) {
+std::optional<JointVector> SimRobotDriver::reach_camera(const Pose& T_base_camera, const Map* map, Context&) {
+  if (stopped_) return std::nullopt;
+  use_planning_scene(map);
+  apply_allowances();
+  // View generators ask this for many candidates, most of them out of reach or
+  // in collision: a free goal configuration first (IK + one check per seed),
+  // only then the path to it (where the planner may run).
+  robot::IkOptions goal = motion_.ik;
+  goal.solutions_to_compare = 1;
+  goal.accept = [&](const JointVector& q) { return checker_->check_configuration(q).ok; };
+  if (!model_->ik_camera(T_base_camera, arm_->joints(), goal).ok) return std::nullopt;
   const auto r = arm_->plan_link_to(model_->camera_link(), T_base_camera);
   if (!r.ok) return std::nullopt;
   return r.path.back();
 }
 
-bcse::MotionResult SimRobotDriver::move_camera(const Pose& T_base_camera, Context& ctx) {
-  const auto r = arm_->move_camera_to(T_base_camera);
-  if (!r.ok) ctx.log(LogLevel::Info, "move_camera " + r.reason);
-  return {r.ok, r.reason};
+namespace {
+const char* kStopped = "refused: the arm is stopped after an unexpected contact (protective stop)";
 }
 
-bcse::MotionResult SimRobotDriver::move_joints(const std::vector<JointVector>& path, Context& ctx) {
-  const auto r = arm_->move_along(path);
+bcse::MotionResult SimRobotDriver::execute(const robot::MotionResult& plan, bool gripper_may_touch_objects) {
+  if (!plan.ok) return {false, plan.reason};
+  sync_truth_scene();
+  truth_->set_gripper_value(checker_->gripper_value());
+  truth_->clear_allowed_contacts();
+  if (gripper_may_touch_objects) {
+    for (const auto& b : scene_->bodies)
+      if (b.kind == world::BodyKind::Object)
+        for (const auto& l : kGripperLinks) truth_->allow_contact(l, b.name);
+  }
+  const auto check = truth_->check_waypoints(plan.waypoints, motion_.path_resolution);
+  if (check.ok || check.first_bad_index < 0) {
+    const auto r = arm_->execute(plan);
+    if (r.ok) remember_swept(r.path);
+    return {r.ok, r.reason};
+  }
+  // The arm's collision detection: it runs up to the contact and stops there.
+  const auto samples = robot::CollisionChecker::densify(plan.waypoints, motion_.path_resolution);
+  const auto bad = static_cast<size_t>(check.first_bad_index);
+  const auto contacts = truth_->contacts(samples[bad]);
+  if (bad > 0) {
+    robot::MotionResult partial;
+    partial.ok = true;
+    partial.waypoints.assign(samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(bad));
+    if (partial.waypoints.size() == 1) partial.waypoints.push_back(partial.waypoints.front());
+    if (const auto r = arm_->execute(partial); r.ok) remember_swept(r.path);
+  }
+  stopped_ = true;
+  const std::string link = contacts.empty() ? std::string("the arm") : contacts.front().link;
+  ground_truth_->set_collided(contacts.empty() ? std::string("unknown") : link + " with " + contacts.front().other);
+  return {false,
+          "stopped: unexpected contact at " + link + " after " + std::to_string(bad) + " of " +
+              std::to_string(samples.size()) + " path samples (collision detection); the arm is stopped",
+          true};
+}
+
+bcse::MotionResult SimRobotDriver::move_camera(const Pose& T_base_camera, const Map* map, Context& ctx) {
+  if (stopped_) return {false, kStopped};
+  use_planning_scene(map);
+  apply_allowances();
+  const auto r = execute(arm_->plan_camera_to(T_base_camera), false);
+  if (!r.ok) ctx.log(LogLevel::Info, "move_camera " + r.reason);
+  return r;
+}
+
+bcse::MotionResult SimRobotDriver::move_joints(const std::vector<JointVector>& path, const Map* map, Context& ctx) {
+  if (stopped_) return {false, kStopped};
+  use_planning_scene(map);
+  apply_allowances();
+  const auto r = execute(arm_->plan_along(path), false);
   if (!r.ok) ctx.log(LogLevel::Info, "move_joints " + r.reason);
-  return {r.ok, r.reason};
+  return r;
 }
 
 JointVector SimRobotDriver::joints(Context&) { return arm_->joints(); }
 
-std::optional<SimRobotDriver::GraspPlan> SimRobotDriver::plan_grasp(const Grasp& g, std::string& reason) {
+std::optional<SimRobotDriver::GraspPlan> SimRobotDriver::plan_grasp(const Grasp& g, const Map* map, std::string& reason) {
   const std::string& link = model_->grasp_link();
-  checker_->clear_allowed_contacts();
   checker_->set_gripper_value(model_->gripper_value_for_width(g.width));
   Pose T_pre = g.T_base_grasp;
   T_pre.translation() -= grasp_options_.approach_distance * g.T_base_grasp.linear().col(2);
   GraspPlan plan;
+  use_planning_scene(map);
+  apply_allowances();
   plan.pre = arm_->plan_link_to(link, T_pre);
   if (!plan.pre.ok) {
     reason = "pre-grasp " + plan.pre.reason;
     return std::nullopt;
   }
+  // Approach and lift: the map's cells between the fingers are what is grasped
+  // (and lifted with the gripper), not an obstacle; the rest of the map is.
+  if (map) use_planning_scene(map, {between_fingers(g, *map)});
   plan.approach = arm_->plan_link_from(plan.pre.path.back(), link, g.T_base_grasp);
   if (!plan.approach.ok) {
     reason = "approach " + plan.approach.reason;
@@ -261,9 +409,7 @@ std::optional<SimRobotDriver::GraspPlan> SimRobotDriver::plan_grasp(const Grasp&
   }
   Pose T_lift = g.T_base_grasp;
   T_lift.translation().z() += grasp_options_.lift_height;
-  allow_holding();  // while lifting, the gripper touches what it holds
   plan.lift = arm_->plan_link_from(plan.approach.path.back(), link, T_lift);
-  checker_->clear_allowed_contacts();
   if (!plan.lift.ok) {
     reason = "lift " + plan.lift.reason;
     return std::nullopt;
@@ -271,14 +417,8 @@ std::optional<SimRobotDriver::GraspPlan> SimRobotDriver::plan_grasp(const Grasp&
   return plan;
 }
 
-void SimRobotDriver::allow_holding() {
-  for (size_t i = 0; i < scene_->bodies.size(); ++i) {
-    if (scene_->bodies[i].kind != world::BodyKind::Object) continue;
-    for (const auto& l : kGripperLinks) checker_->allow_contact(l, scene_->bodies[i].name);
-  }
-}
-
-GraspResult SimRobotDriver::grasp(const Grasp& requested, Context& ctx) {
+GraspResult SimRobotDriver::grasp(const Grasp& requested, const Map* map, Context& ctx) {
+  if (stopped_) return {false, false, kStopped};
   if (!(requested.width > 0) || requested.width > gripper_.max_opening) {
     return {false, false,
             "refused: opening " + mm(requested.width) + " mm is outside (0, " + mm(gripper_.max_opening) + "] mm"};
@@ -291,7 +431,7 @@ GraspResult SimRobotDriver::grasp(const Grasp& requested, Context& ctx) {
   std::optional<GraspPlan> plan;
   Grasp g = requested;
   for (const Grasp& candidate : {requested, flipped}) {
-    plan = plan_grasp(candidate, reason);
+    plan = plan_grasp(candidate, map, reason);
     if (plan) {
       g = candidate;
       break;
@@ -308,9 +448,15 @@ GraspResult SimRobotDriver::grasp(const Grasp& requested, Context& ctx) {
   if (!plan) return {false, false, first_reason};
   checker_->set_gripper_value(model_->gripper_value_for_width(g.width));
 
-  // Execute: every move is checked again by SafeArm.
-  if (const auto r = arm_->execute(plan->pre); !r.ok) return {false, false, "pre-grasp " + r.reason};
-  if (const auto r = arm_->execute(plan->approach); !r.ok) return {true, false, "approach " + r.reason};
+  // Execute in the true world: each move is checked again by SafeArm against
+  // the planning scene and stops at an unexpected contact. Pre-grasp in the
+  // full map; approach and lift with the grasped cells left out, as planned.
+  use_planning_scene(map);
+  apply_allowances();
+  if (const auto r = execute(plan->pre, false); !r.ok) return {r.collision, false, "pre-grasp " + r.reason, r.collision};
+  if (map) use_planning_scene(map, {between_fingers(g, *map)});
+  // The fingers may push objects while approaching: the grasp simulation handles that.
+  if (const auto r = execute(plan->approach, true); !r.ok) return {true, false, "approach " + r.reason, r.collision};
 
   const std::vector<Pose> before = world_poses();
   Grasp at_arm = g;
@@ -318,10 +464,6 @@ GraspResult SimRobotDriver::grasp(const Grasp& requested, Context& ctx) {
   robot::GraspSimOptions o = grasp_options_;
   o.seed = static_cast<unsigned>(episode_.seed);
   const auto out = robot::simulate_grasp(physics_bodies(*scene_, before, held_), "", at_arm, gripper_, o);
-
-  allow_holding();
-  const auto lifted_move = arm_->execute(plan->lift);
-  checker_->clear_allowed_contacts();
 
   // The world takes the simulated outcome.
   for (const auto& [name, T] : out.final_poses) {
@@ -337,13 +479,14 @@ GraspResult SimRobotDriver::grasp(const Grasp& requested, Context& ctx) {
     const std::string part = nearest_part(scene_->bodies[static_cast<size_t>(i)], p_body);
     grasped = out.lifted_body + (part.empty() ? "" : "." + part);
   }
-  truth_->set_grasped(grasped);
-  sync_checker_scene();
+  ground_truth_->set_grasped(grasped);
+  const auto lifted_move = execute(plan->lift, true);
   ctx.log(LogLevel::Debug, "grasp simulation: " + out.reason);
 
   GraspResult r;
   r.executed = true;
   r.lifted = !out.lifted_body.empty();
+  r.collision = lifted_move.collision;
   // The method learns what a real gripper would tell it, not the object's name.
   if (r.lifted) {
     r.reason = "an object is held and was lifted " + mm(out.lifted_height) +
@@ -353,7 +496,7 @@ GraspResult SimRobotDriver::grasp(const Grasp& requested, Context& ctx) {
   } else {
     r.reason = "nothing held after the lift: the object slipped (finger opening " + mm(out.final_opening) + " mm)";
   }
-  if (!lifted_move.ok) r.reason += "; the lift was refused: " + lifted_move.reason;
+  if (!lifted_move.ok) r.reason += "; the lift " + lifted_move.reason;
   return r;
 }
 

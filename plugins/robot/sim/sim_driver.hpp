@@ -1,14 +1,16 @@
 // robot_driver.sim: the project's arm in the simulated world. The wrist camera
-// renders the world from the arm's FK; every motion goes through SafeArm
-// (limits, self- and scene collision on the whole path, against the world's
-// true geometry); grasps run in the Bullet grasp simulation and what they
-// lifted is recorded through the ground-truth interface.
+// renders the world from the arm's FK; every motion is planned through SafeArm
+// against what the robot knows (the arm, the table, the map it is handed) and
+// executed against the world's true geometry, where an unexpected contact
+// stops it; grasps run in the Bullet grasp simulation. What was lifted or hit
+// is recorded through the ground-truth interface only.
 #pragma once
 
 #include "sim_ground_truth.hpp"
 
 #include <bcse/roles/robot_driver.hpp>
 #include <bcse/robot/grasp_simulator.hpp>
+#include <bcse/robot/map_obstacles.hpp>
 #include <bcse/robot/safe_arm.hpp>
 #include <bcse/world/world.hpp>
 
@@ -28,12 +30,12 @@ class SimRobotDriver final : public RobotDriver {
   std::vector<EpisodeSpec> episodes(const std::string& scene, Context& ctx) override;
   Video history(Context& ctx) override;
   RgbdFrame observe(Context& ctx) override;
-  std::optional<JointVector> reach_camera(const Pose& T_base_camera, Context& ctx) override;
-  bcse::MotionResult move_camera(const Pose& T_base_camera, Context& ctx) override;
-  bcse::MotionResult move_joints(const std::vector<JointVector>& path, Context& ctx) override;
-  GraspResult grasp(const Grasp& grasp, Context& ctx) override;
+  std::optional<JointVector> reach_camera(const Pose& T_base_camera, const Map* map, Context& ctx) override;
+  bcse::MotionResult move_camera(const Pose& T_base_camera, const Map* map, Context& ctx) override;
+  bcse::MotionResult move_joints(const std::vector<JointVector>& path, const Map* map, Context& ctx) override;
+  GraspResult grasp(const Grasp& grasp, const Map* map, Context& ctx) override;
   JointVector joints(Context& ctx) override;
-  const GroundTruth* ground_truth() const override { return truth_.get(); }
+  const GroundTruth* ground_truth() const override { return ground_truth_.get(); }
 
   /// For tests and tools: the episode's world, arm and model.
   world::World& world() { return *world_; }
@@ -45,9 +47,19 @@ class SimRobotDriver final : public RobotDriver {
   struct GraspPlan {
     robot::MotionResult pre, approach, lift;
   };
-  std::optional<GraspPlan> plan_grasp(const Grasp& g, std::string& reason);
-  void allow_holding();
-  void sync_checker_scene();
+  std::optional<GraspPlan> plan_grasp(const Grasp& g, const Map* map, std::string& reason);
+  /// The planning scene: the table, and the map's cells (less those in `ignore`).
+  void use_planning_scene(const Map* map, const std::vector<OrientedBox3>& ignore = {});
+  /// Planning-checker allowances: the arm's links through unknown map space
+  /// (unless the policy says otherwise).
+  void apply_allowances();
+  /// The map cells a grasp closes on (left out of its approach and lift).
+  OrientedBox3 between_fingers(const Grasp& g, const Map& map) const;
+  /// Runs a checked plan in the true world; stops at the first unexpected
+  /// contact. `gripper_may_touch_objects`: the grasp simulation handles those.
+  bcse::MotionResult execute(const robot::MotionResult& plan, bool gripper_may_touch_objects);
+  void remember_swept(const std::vector<JointVector>& path);
+  void sync_truth_scene();
   std::vector<Pose> world_poses() const;
 
   // configuration
@@ -61,15 +73,29 @@ class SimRobotDriver final : public RobotDriver {
   double history_speed_ = 1.0;
   bool render_noise_ = true;
   bool adapt_observation_ = true;
+  bool unknown_blocks_arm_ = false;
 
   // per episode
   EpisodeSpec episode_;
   std::shared_ptr<world::Scene> scene_;
   std::unique_ptr<world::World> world_;
-  std::shared_ptr<robot::CollisionChecker> checker_;
+  std::shared_ptr<robot::CollisionChecker> checker_;  ///< planning: what the robot knows
+  std::unique_ptr<robot::CollisionChecker> truth_;      ///< execution: the world's true geometry
+  robot::CollisionScene known_;                          ///< the table
+  struct PlanningKey {
+    const Map* map = nullptr;
+    std::uint64_t revision = 0;
+    std::size_t swept = 0;
+    bool ignoring = false;
+    bool operator==(const PlanningKey&) const = default;
+  };
+  std::optional<PlanningKey> planning_key_;
+  std::vector<OrientedBox3> swept_;  ///< link boxes the arm has occupied this episode
+  JointVector last_swept_;
+  bool stopped_ = false;             ///< protective stop after an unexpected contact
   std::unique_ptr<robot::SafeArm> arm_;
   std::shared_ptr<world::History> history_;
-  std::unique_ptr<SimGroundTruth> truth_;
+  std::unique_ptr<SimGroundTruth> ground_truth_;
   std::vector<bool> held_;  ///< per scene body: in the gripper
   double clock_ = 0;        ///< stamp of the latest frame
   std::uint64_t frames_rendered_ = 0;

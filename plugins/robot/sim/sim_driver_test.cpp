@@ -1,5 +1,8 @@
 // The simulated driver end to end on the built-in default scene.
 #include "sim_driver.hpp"
+#include "true_geometry_map.hpp"
+
+#include <bcse/world/ground_truth.hpp>
 
 #include <bcse/testing.hpp>
 
@@ -15,10 +18,13 @@ namespace {
 
 const std::string kScene = std::string(BCSE_ROBOT_SIM_TEST_SCENES) + "/within_reach.yaml";
 
-bcse::testing::StageHarness make_driver(const std::string& scene = kScene) {
+bcse::testing::StageHarness make_driver(const std::string& scene = kScene,
+                                        std::map<std::string, std::string> more = {}) {
   // Fast settings: no depth noise, the person moves three times faster.
-  return bcse::testing::StageHarness::of<SimRobotDriver>(
-      {{"scene", scene}, {"render_noise", "false"}, {"history_speed", "3.0"}, {"scene_padding", "0.002"}});
+  std::map<std::string, std::string> p{
+      {"scene", scene}, {"render_noise", "false"}, {"history_speed", "3.0"}, {"scene_padding", "0.002"}};
+  p.insert(more.begin(), more.end());
+  return bcse::testing::StageHarness::of<SimRobotDriver>(p);
 }
 
 SimRobotDriver& driver(bcse::testing::StageHarness& h) { return static_cast<SimRobotDriver&>(h.stage()); }
@@ -101,7 +107,7 @@ TEST(RobotSimDriver, ObservesFromTheArmAndMovesOnlyWhenSafe) {
   // Into the table: refused, nothing moved.
   Pose inside = f0.T_base_camera;
   inside.translation() = Vec3(0.5, 0.0, -0.03);
-  const auto refused = d.move_camera(inside, h.context());
+  const auto refused = d.move_camera(inside, nullptr, h.context());
   EXPECT_FALSE(refused.ok);
   EXPECT_FALSE(refused.reason.empty());
   EXPECT_EQ(d.joints(h.context()), q0);
@@ -109,15 +115,15 @@ TEST(RobotSimDriver, ObservesFromTheArmAndMovesOnlyWhenSafe) {
   // Outside limits: refused with the joint named.
   JointVector bad = q0;
   bad[2] = 7.0;
-  const auto limits = d.move_joints({bad}, h.context());
+  const auto limits = d.move_joints({bad}, nullptr, h.context());
   EXPECT_FALSE(limits.ok);
   EXPECT_NE(limits.reason.find("joint3"), std::string::npos) << limits.reason;
 
   // 6 cm to the side, same orientation: reachable, moved, and the view follows.
   Pose side = f0.T_base_camera;
   side.translation() += Vec3(0.0, 0.06, 0.0);
-  ASSERT_TRUE(d.reach_camera(side, h.context()));
-  const auto moved = d.move_camera(side, h.context());
+  ASSERT_TRUE(d.reach_camera(side, nullptr, h.context()));
+  const auto moved = d.move_camera(side, nullptr, h.context());
   ASSERT_TRUE(moved.ok) << moved.reason;
   const RgbdFrame f1 = d.observe(h.context());
   EXPECT_LT(robot::position_distance(f1.T_base_camera, side), 1e-4);
@@ -128,7 +134,7 @@ TEST(RobotSimDriver, GraspsTheMugByItsHandleAndRecordsThePart) {
   auto h = make_driver();
   auto& d = driver(h);
   const Grasp g = handle_grasp(d, "mug");
-  const GraspResult r = d.grasp(g, h.context());
+  const GraspResult r = d.grasp(g, nullptr, h.context());
   ASSERT_TRUE(r.executed) << r.reason;
   EXPECT_TRUE(r.lifted) << r.reason;
   EXPECT_EQ(d.ground_truth()->grasped(), "mug.handle");
@@ -141,7 +147,7 @@ TEST(RobotSimDriver, GraspOnAirIsExecutedButLiftsNothing) {
   auto h = make_driver();
   auto& d = driver(h);
   const Grasp g = top_down({0.3, 0.0, 0.08}, 0.06);  // empty table between the objects
-  const GraspResult r = d.grasp(g, h.context());
+  const GraspResult r = d.grasp(g, nullptr, h.context());
   ASSERT_TRUE(r.executed) << r.reason;
   EXPECT_FALSE(r.lifted);
   EXPECT_NE(r.reason.find("closed on air"), std::string::npos) << r.reason;
@@ -153,7 +159,7 @@ TEST(RobotSimDriver, GraspIntoTheTableIsRefusedBeforeMoving) {
   auto& d = driver(h);
   const JointVector q0 = d.joints(h.context());
   const Grasp g = top_down({0.3, 0.0, 0.0}, 0.06);  // fingertips 26 mm into the table
-  const GraspResult r = d.grasp(g, h.context());
+  const GraspResult r = d.grasp(g, nullptr, h.context());
   EXPECT_FALSE(r.executed);
   EXPECT_NE(r.reason.find("table"), std::string::npos) << r.reason;
   EXPECT_EQ(d.joints(h.context()), q0);
@@ -166,7 +172,7 @@ TEST(RobotSimDriver, GraspsTheMovedBlockFromAbove) {
   const Pose T = d.world().pose(i);
   EXPECT_NEAR(T.translation().x(), 0.34, 0.02);  // where the person put it
   const double yaw = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
-  const GraspResult r = d.grasp(top_down({T.translation().x(), T.translation().y(), 0.04}, 0.08, yaw), h.context());
+  const GraspResult r = d.grasp(top_down({T.translation().x(), T.translation().y(), 0.04}, 0.08, yaw), nullptr, h.context());
   ASSERT_TRUE(r.executed) << r.reason;
   EXPECT_TRUE(r.lifted) << r.reason;
   EXPECT_EQ(d.ground_truth()->grasped(), "block");
@@ -182,4 +188,136 @@ TEST(RobotSimDriver, DefaultSceneLoadsWithAReachableObservationPose) {
   EXPECT_TRUE(d.arm().checker().check_configuration(q).ok);
   EXPECT_LT(robot::position_distance(d.model().fk_camera(q), d.world().scene().T_base_camera), 1e-4);
   EXPECT_FALSE(d.history(h.context()).frames.empty());
+}
+
+// ---- knowledge boundaries: the driver plans against what a robot knows and
+// executes in the true world.
+
+namespace {
+
+const std::string kHidden = std::string(BCSE_ROBOT_SIM_TEST_SCENES) + "/hidden_obstacle.yaml";
+
+struct PathWithObstacle {
+  Pose goal;
+  JointVector q_goal;
+};
+
+/// A camera move the arm can make, with the pillar moved (in the true world only)
+/// to where the gripper's palm passes halfway along its straight joint path.
+std::optional<PathWithObstacle> block_a_camera_move(SimRobotDriver& d, Context& ctx) {
+  const JointVector q0 = d.joints(ctx);
+  const Pose T0 = d.model().fk_camera(q0);
+  auto palm = [&](const JointVector& q) { return Vec3(d.model().fk(q, "gripper_base").translation()); };
+  for (const double dy : {-0.3, 0.3, -0.2, 0.2})
+    for (const double dz : {-0.1, 0.0}) {
+      Pose goal = T0;
+      goal.translation() += Vec3(0.0, dy, dz);
+      const auto q1 = d.reach_camera(goal, nullptr, ctx);
+      if (!q1) continue;
+      JointVector mid(q0.size());
+      for (size_t i = 0; i < q0.size(); ++i) mid[i] = 0.5 * (q0[i] + (*q1)[i]);
+      // Far from both ends, so that the arm starts free and stops on the way.
+      if ((palm(mid) - palm(q0)).norm() < 0.12 || (palm(mid) - palm(*q1)).norm() < 0.12) continue;
+      Pose T = Pose::Identity();
+      T.translation() = palm(mid);
+      // Both ends clear of the pillar as a 1 cm map shows it (a voxel larger), with room to spare.
+      auto& c = d.arm().checker();
+      c.add_object({"probe", T, robot::CollisionShape::box(Vec3::Constant(0.05 + 0.03))});
+      const bool ends_free = c.check_configuration(q0).ok && c.check_configuration(*q1).ok;
+      c.remove_object("probe");
+      if (!ends_free) continue;
+      d.world().physics().set_pose(d.world().scene().find("pillar"), T);
+      return PathWithObstacle{goal, *q1};
+    }
+  return std::nullopt;
+}
+
+OrientedBox3 box_of(SimRobotDriver& d, const std::string& body) {
+  const int i = d.world().scene().find(body);
+  return world::part_box(d.world().scene().bodies[size_t(i)], -1, d.world().pose(i));
+}
+
+/// True geometry as a 1 cm map over the table: the pillar and the objects.
+robot_sim::testing::TrueGeometryMap true_map(SimRobotDriver& d) {
+  OrientedBox3 bounds;  // the arm's workspace in front of it, up to 0.75 m
+  bounds.center = Vec3(0.45, 0.0, 0.35);
+  bounds.extents = Vec3(0.9, 1.2, 0.8);
+  std::vector<OrientedBox3> solids;
+  for (const auto& b : d.world().scene().bodies)
+    if (b.kind != world::BodyKind::Table) solids.push_back(box_of(d, b.name));
+  return robot_sim::testing::TrueGeometryMap(bounds, 0.01, solids);
+}
+
+}  // namespace
+
+TEST(RobotSimDriver, HiddenObstacleIsNotPlannedAroundAndStopsTheArmOnContact) {
+  auto h = make_driver(kHidden);
+  auto& d = driver(h);
+  const JointVector q0 = d.joints(h.context());
+  const auto blocked = block_a_camera_move(d, h.context());
+  ASSERT_TRUE(blocked) << "no reachable camera move to block";
+  // The robot cannot know the pillar: planning still succeeds.
+  const auto planned = d.reach_camera(blocked->goal, nullptr, h.context());
+  ASSERT_TRUE(planned);
+  EXPECT_EQ(*planned, blocked->q_goal);
+
+  const auto r = d.move_camera(blocked->goal, nullptr, h.context());
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(r.collision) << r.reason;
+  EXPECT_NE(r.reason.find("unexpected contact"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.reason.find("pillar"), std::string::npos) << "the method must not learn names: " << r.reason;
+  // It ran up to the contact and stopped there.
+  const JointVector q = d.joints(h.context());
+  EXPECT_NE(q, q0);
+  EXPECT_NE(q, blocked->q_goal);
+  // What was hit is ground truth.
+  EXPECT_NE(d.ground_truth()->collided().find("with pillar"), std::string::npos) << d.ground_truth()->collided();
+  // Protective stop: nothing moves any more this episode.
+  const auto again = d.move_camera(d.model().fk_camera(q0), nullptr, h.context());
+  EXPECT_FALSE(again.ok);
+  EXPECT_NE(again.reason.find("protective stop"), std::string::npos) << again.reason;
+  EXPECT_EQ(d.joints(h.context()), q);
+  EXPECT_FALSE(d.reach_camera(blocked->goal, nullptr, h.context()));
+
+  // The next episode starts afresh.
+  h.reset();
+  EXPECT_TRUE(d.ground_truth()->collided().empty());
+  EXPECT_TRUE(d.reach_camera(blocked->goal, nullptr, h.context()));
+}
+
+TEST(RobotSimDriver, MapThatHoldsTheObstacleIsPlannedAround) {
+  // Planning around an obstacle takes the planner a few tries.
+  auto h = make_driver(kHidden, {{"planner_attempts", "3"}, {"planner_iterations", "3000"}});
+  auto& d = driver(h);
+  const auto blocked = block_a_camera_move(d, h.context());
+  ASSERT_TRUE(blocked);
+  const auto map = true_map(d);
+  ASSERT_TRUE(map.bounds().contains(box_of(d, "pillar").center));
+  const auto r = d.move_camera(blocked->goal, &map, h.context());
+  EXPECT_FALSE(r.collision) << r.reason;
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_LT(robot::position_distance(d.model().fk_camera(d.joints(h.context())), blocked->goal), 1e-4);
+  EXPECT_TRUE(d.ground_truth()->collided().empty()) << d.ground_truth()->collided();
+}
+
+TEST(RobotSimDriver, RefusalsSpeakOfTheArmAndTheMap) {
+  auto h = make_driver(kHidden);
+  auto& d = driver(h);
+  const auto map = true_map(d);
+  const JointVector q0 = d.joints(h.context());
+  // A grasp whose fingers would close inside the block: the map says occupied.
+  const OrientedBox3 block = box_of(d, "block");
+  const GraspResult g = d.grasp(top_down(block.center + Vec3(0.03, 0, 0), 0.02), &map, h.context());
+  EXPECT_FALSE(g.executed);
+  EXPECT_EQ(g.reason.find("block "), std::string::npos) << g.reason;
+  EXPECT_EQ(d.joints(h.context()), q0);
+  // A camera pose inside the pillar: refused for the arm's reasons, the pillar unnamed.
+  Pose into_pillar = Pose::Identity();
+  into_pillar.linear() = d.model().fk_camera(q0).linear();
+  into_pillar.translation() = box_of(d, "pillar").center;
+  const auto m = d.move_camera(into_pillar, &map, h.context());
+  EXPECT_FALSE(m.ok);
+  EXPECT_FALSE(m.collision);
+  EXPECT_NE(m.reason.find("occupied map space"), std::string::npos) << m.reason;
+  EXPECT_EQ(m.reason.find("pillar"), std::string::npos) << m.reason;
 }

@@ -25,10 +25,12 @@ class SimGroundTruth final : public GroundTruth {
   std::optional<OrientedBox3> target_box_at(double stamp) const override;
   std::optional<Pose> instance_pose(int instance_id, double stamp) const override;
   std::string grasped() const override { return grasped_; }
+  std::string collided() const override { return collided_; }
 
   /// Masks of an observation the driver rendered after the history.
   void add_observation(double stamp, MaskImage instance, MaskImage part);
   void set_grasped(std::string what) { grasped_ = std::move(what); }
+  void set_collided(std::string what) { collided_ = std::move(what); }
 
  private:
   std::optional<std::size_t> history_frame(double stamp) const;
@@ -38,6 +40,7 @@ class SimGroundTruth final : public GroundTruth {
   std::string query_;
   std::map<double, std::pair<MaskImage, MaskImage>> observations_;
   std::string grasped_;
+  std::string collided_;
 };
 
 }  // namespace bcse::robot_sim

@@ -32,7 +32,10 @@ struct EpisodeResult {
   enum class Status { Success, Failed, Error } status = Status::Failed;
   std::string cause;  ///< for Failed (the success value was false) or Error (a stage threw)
   std::vector<StepRecord> steps;
-  std::vector<std::string> ground_truth_readers;  ///< instances that read ground truth
+  /// Method stages that read ground truth: only these mark the episode as having used it.
+  std::vector<std::string> ground_truth_readers;
+  /// Evaluation stages (type `metric.*`, see is_evaluation_stage) that read it to score.
+  std::vector<std::string> evaluation_ground_truth_readers;
   std::string values_json;  ///< recorded values, as a JSON object
   double millis = 0;
 };

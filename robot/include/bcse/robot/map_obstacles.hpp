@@ -26,8 +26,9 @@ struct MapObstacles {
 };
 
 struct MapObstacleOptions {
-  /// Unknown cells inside these boxes are free: space the arm itself has
-  /// occupied (a real arm's body carves its own path through unobserved space).
+  /// Cells inside these boxes are free, unknown or occupied: space the arm's own
+  /// body has occupied without contact holds nothing (the self-filter of a real
+  /// arm's map, and its body carving a path through unobserved space).
   std::vector<OrientedBox3> known_free;
   /// Cells inside these boxes are left out whatever their state (the object
   /// between the fingers while grasping and lifting it).

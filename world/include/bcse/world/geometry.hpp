@@ -42,4 +42,22 @@ TriangleMesh tessellate(const Primitive& p, int segments = 0);
 /// Axis-aligned bounds of a primitive's corners in the body frame (exact for meshes).
 Eigen::AlignedBox3d bounds(const Primitive& p);
 
+/// A convex piece (or static triangle mesh) of a primitive, for collision.
+struct Solid {
+  enum class Kind { Box, Cylinder, Sphere, Capsule, Mesh };
+  Kind kind = Kind::Box;
+  Pose local = Pose::Identity();  ///< in the body frame
+  Vec3 size = Vec3::Zero();       ///< Box: full side lengths
+  double radius = 0;              ///< Cylinder, Sphere, Capsule
+  double length = 0;              ///< Cylinder: full length; Capsule: the part between the cap centres
+  std::shared_ptr<const TriangleMesh> mesh;  ///< Mesh (a convex hull when the body moves)
+  double margin = 0.002;          ///< collision margin that fits the piece (thin walls get less)
+};
+
+/// The one decomposition of a primitive into collision solids, shared by the
+/// world's physics and the robot's collision scenes: a tube (cup, mug body,
+/// basket post) becomes a floor disc and 16 wall staves a little wider than
+/// their chord (no gaps, room inside for a finger); the rest map one to one.
+std::vector<Solid> solids(const Primitive& p);
+
 }  // namespace bcse::world

@@ -1,0 +1,91 @@
+// robot_driver.sim motion checks against a 1 cm map (what view generators pay
+// per candidate) and the map's conversion into collision boxes.
+#include "sim_driver.hpp"
+#include "true_geometry_map.hpp"
+
+#include <bcse/testing.hpp>
+#include <bcse/world/ground_truth.hpp>
+
+#include <benchmark/benchmark.h>
+
+using namespace bcse;
+using bcse::robot_sim::SimRobotDriver;
+
+namespace {
+
+struct Fixture {
+  bcse::testing::StageHarness h = bcse::testing::StageHarness::of<SimRobotDriver>(
+      {{"scene", std::string(BCSE_ROBOT_SIM_TEST_SCENES) + "/within_reach.yaml"},
+       {"render_noise", "false"},
+       {"history_speed", "3.0"}});
+  SimRobotDriver& d = static_cast<SimRobotDriver&>(h.stage());
+  Pose home = d.model().fk_camera(d.joints(h.context()));
+  std::unique_ptr<robot_sim::testing::TrueGeometryMap> map;
+
+  /// A 1 cm map over the table (0.7 x 1.0 x 0.5 m: 350k cells): the bodies
+  /// occupied, everything above 0.3 m and behind them unknown.
+  explicit Fixture(bool with_map) {
+    if (!with_map) return;
+    std::vector<OrientedBox3> solids;
+    const auto& bodies = d.world().scene().bodies;
+    for (size_t i = 0; i < bodies.size(); ++i) solids.push_back(world::part_box(bodies[i], -1, d.world().pose(int(i))));
+    OrientedBox3 bounds;
+    bounds.center = Vec3(0.55, 0.0, 0.25);
+    bounds.extents = Vec3(0.7, 1.0, 0.5);
+    map = std::make_unique<robot_sim::testing::TrueGeometryMap>(bounds, 0.01, solids);
+    for (double x = 0.21; x < 0.9; x += 0.01)
+      for (double y = -0.49; y < 0.5; y += 0.01)
+        for (double z = 0.305; z < 0.5; z += 0.01) map->set(Vec3(x, y, z), Cell::Unknown);
+  }
+  Pose side(double dy) const {
+    Pose T = home;
+    T.translation() += Vec3(0.0, dy, 0.0);
+    return T;
+  }
+};
+
+void BM_ReachCamera(benchmark::State& state) {
+  Fixture f(state.range(0) != 0);
+  const Pose goal = f.side(0.06);
+  if (!f.d.reach_camera(goal, f.map.get(), f.h.context())) state.SkipWithError("not reachable");
+  for (auto _ : state) benchmark::DoNotOptimize(f.d.reach_camera(goal, f.map.get(), f.h.context()));
+}
+BENCHMARK(BM_ReachCamera)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);  // arg: 1 cm map
+
+void BM_ReachCameraFails(benchmark::State& state) {
+  Fixture f(true);
+  Pose goal = f.home;
+  if (state.range(0) == 0) goal.translation() = Vec3(1.2, 0.0, 0.4);   // out of reach
+  if (state.range(0) == 1) goal.translation() = Vec3(0.4, 0.0, -0.05);  // in the table
+  if (state.range(0) == 2) goal.translation() = Vec3(0.45, 0.0, 0.4);  // in unknown map space
+  if (f.d.reach_camera(goal, f.map.get(), f.h.context())) state.SkipWithError("reachable");
+  for (auto _ : state) benchmark::DoNotOptimize(f.d.reach_camera(goal, f.map.get(), f.h.context()));
+}
+BENCHMARK(BM_ReachCameraFails)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+void BM_MoveCamera(benchmark::State& state) {
+  Fixture f(state.range(0) != 0);
+  const Pose a = f.side(0.06), b = f.side(-0.06);
+  bool flip = false;
+  for (auto _ : state) {
+    const auto r = f.d.move_camera(flip ? a : b, f.map.get(), f.h.context());
+    if (!r.ok) state.SkipWithError(r.reason.c_str());
+    flip = !flip;
+  }
+}
+BENCHMARK(BM_MoveCamera)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_NewMapRevision(benchmark::State& state) {
+  // The first check after every integration: grid(), policy, merged boxes, Bullet.
+  Fixture f(true);
+  const Pose goal = f.side(0.06);
+  for (auto _ : state) {
+    f.map->set(Vec3(0.85, 0.45, 0.01), Cell::Free);  // a new revision
+    benchmark::DoNotOptimize(f.d.reach_camera(goal, f.map.get(), f.h.context()));
+  }
+}
+BENCHMARK(BM_NewMapRevision)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
