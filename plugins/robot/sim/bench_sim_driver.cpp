@@ -23,7 +23,7 @@ struct Fixture {
   std::unique_ptr<robot_sim::testing::TrueGeometryMap> map;
 
   /// A 1 cm map over the table (0.7 x 1.0 x 0.5 m: 350k cells): the bodies
-  /// occupied, everything above 0.3 m and behind them unknown.
+  /// occupied, the far third of the table up to 0.3 m unknown, the rest free.
   explicit Fixture(bool with_map) {
     if (!with_map) return;
     std::vector<OrientedBox3> solids;
@@ -33,9 +33,9 @@ struct Fixture {
     bounds.center = Vec3(0.55, 0.0, 0.25);
     bounds.extents = Vec3(0.7, 1.0, 0.5);
     map = std::make_unique<robot_sim::testing::TrueGeometryMap>(bounds, 0.01, solids);
-    for (double x = 0.21; x < 0.9; x += 0.01)
-      for (double y = -0.49; y < 0.5; y += 0.01)
-        for (double z = 0.305; z < 0.5; z += 0.01) map->set(Vec3(x, y, z), Cell::Unknown);
+    for (double x = 0.655; x < 0.9; x += 0.01)
+      for (double y = -0.495; y < 0.5; y += 0.01)
+        for (double z = 0.005; z < 0.3; z += 0.01) map->set(Vec3(x, y, z), Cell::Unknown);
   }
   Pose side(double dy) const {
     Pose T = home;
@@ -57,7 +57,7 @@ void BM_ReachCameraFails(benchmark::State& state) {
   Pose goal = f.home;
   if (state.range(0) == 0) goal.translation() = Vec3(1.2, 0.0, 0.4);   // out of reach
   if (state.range(0) == 1) goal.translation() = Vec3(0.4, 0.0, -0.05);  // in the table
-  if (state.range(0) == 2) goal.translation() = Vec3(0.45, 0.0, 0.4);  // in unknown map space
+  if (state.range(0) == 2) goal.translation() = Vec3(0.34, -0.12, 0.05);  // in the block (occupied map space)
   if (f.d.reach_camera(goal, f.map.get(), f.h.context())) state.SkipWithError("reachable");
   for (auto _ : state) benchmark::DoNotOptimize(f.d.reach_camera(goal, f.map.get(), f.h.context()));
 }
