@@ -6,6 +6,7 @@ add_library(bcse_core SHARED
   src/sdk_types.cpp
   src/params.cpp
   src/roles.cpp
+  src/belief_model.cpp
   src/diagnostics.cpp
   src/registry.cpp
   src/loader.cpp

@@ -116,30 +116,48 @@ void BeliefModel::run(std::string_view op, Io& io, Context& ctx) {
 }
 
 // ---- views
+namespace {
+ViewRequest view_request(Io& io, bool with_camera) {
+  return ViewRequest{io.in<Map>("map"), io.in_opt<Belief>("belief"), io.in_opt<OrientedBox3>("box"),
+                     with_camera ? &io.in<RgbdFrame>("frame") : nullptr};
+}
+}  // namespace
+
 std::vector<OpSpec> ViewGenerator::role_ops() {
   return {{"generate", "feasible candidate views",
-           {in_port("belief", "Belief", "b_t"), in_port("map", "Map", "map"),
-            out_port("views", "ViewList", "feasible candidates")}}};
+           {in_port("map", "Map", "map"), in_port("belief", "Belief", "b_t (belief-guided generators)", true),
+            in_port("box", "OrientedBox3", "target box (box-centred generators)", true),
+            out_port("views", "ViewList", "feasible candidates"),
+            out_port("none", "bool", "true when no feasible view exists")}}};
 }
 void ViewGenerator::run(std::string_view op, Io& io, Context& ctx) {
   if (op != "generate") unknown_op(role, op);
-  io.out("views", generate(io.in<Belief>("belief"), io.in<Map>("map"), ctx));
+  ViewList views = generate(view_request(io, false), ctx);
+  io.out("none", views.empty());
+  io.out("views", std::move(views));
 }
 
 std::vector<OpSpec> ViewScorer::role_ops() {
   return {{"score", "score candidates, best first",
-           {in_port("views", "ViewList", "candidates"), in_port("belief", "Belief", "b_t"),
-            in_port("map", "Map", "map"), out_port("ranked", "ViewList", "candidates, best first"),
+           {in_port("views", "ViewList", "candidates"), in_port("map", "Map", "map"),
+            in_port("belief", "Belief", "b_t (belief scorers)", true),
+            in_port("box", "OrientedBox3", "target box (box scorers)", true),
+            in_port("frame", "RgbdFrame", "a frame of the camera that takes the views (its intrinsics)"),
+            out_port("ranked", "ViewList", "candidates, best first"),
             out_port("best", "ViewCandidate", "the best candidate"),
-            out_port("any", "bool", "whether any candidate exists")}}};
+            out_port("best_score", "double", "the best candidate's score (0 when none)"),
+            out_port("any", "bool", "whether any candidate exists"),
+            out_port("none", "bool", "true when no candidate exists")}}};
 }
 void ViewScorer::run(std::string_view op, Io& io, Context& ctx) {
   if (op != "score") unknown_op(role, op);
   ViewList views = io.in<ViewList>("views");
-  score(views, io.in<Belief>("belief"), io.in<Map>("map"), ctx);
+  score(views, view_request(io, true), ctx);
   // Stable sort keeps generation order among equal scores: deterministic.
   std::stable_sort(views.begin(), views.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
   io.out("any", !views.empty());
+  io.out("none", views.empty());
+  io.out("best_score", views.empty() ? 0.0 : views.front().score);
   io.out("best", views.empty() ? ViewCandidate{} : views.front());
   io.out("ranked", std::move(views));
 }

@@ -45,7 +45,7 @@ json value_to_json(const Value& v) {
   if (v.is<GraspList>()) return {{"type", "GraspList"}, {"size", v.as<GraspList>().size()}};
   if (v.is<ViewList>()) return {{"type", "ViewList"}, {"size", v.as<ViewList>().size()}};
   if (v.is<Video>()) return {{"type", "Video"}, {"frames", v.as<Video>().frames.size()}};
-  if (v.is<Belief>()) return {{"type", "Belief"}, {"hypotheses", v.as<Belief>().points.size()}};
+  if (v.is<Belief>()) return {{"type", "Belief"}, {"hypotheses", v.as<Belief>().cells.size()}};
   return {{"type", v.type()}};
 }
 

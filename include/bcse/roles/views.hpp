@@ -5,13 +5,25 @@
 
 namespace bcse {
 
+/// What a view generator or scorer may look at. The map is always there; the
+/// belief (the method) or a target box (Breyer et al.'s baseline, given the box)
+/// only when the step binds them: a stage that needs one throws without it.
+struct ViewRequest {
+  const Map& map;
+  const Belief* belief = nullptr;
+  const OrientedBox3* box = nullptr;
+  /// A frame of the camera that will take the views (its intrinsics); scorers only.
+  const RgbdFrame* camera = nullptr;
+};
+
 class BCSE_API ViewGenerator : public Stage {
  public:
   static constexpr const char* role = "view_generator";
   static std::vector<OpSpec> role_ops();
 
-  /// Candidate camera poses around high-probability regions; feasible ones only.
-  virtual ViewList generate(const Belief& belief, const Map& map, Context& ctx) = 0;
+  /// Candidate camera poses; only feasible ones (IK solution, no self-collision,
+  /// no collision with the map where unknown space counts as occupied).
+  virtual ViewList generate(const ViewRequest& request, Context& ctx) = 0;
 
   void run(std::string_view op, Io& io, Context& ctx) final;
 };
@@ -22,7 +34,7 @@ class BCSE_API ViewScorer : public Stage {
   static std::vector<OpSpec> role_ops();
 
   /// Sets every candidate's score; the framework returns them best first.
-  virtual void score(ViewList& views, const Belief& belief, const Map& map, Context& ctx) = 0;
+  virtual void score(ViewList& views, const ViewRequest& request, Context& ctx) = 0;
 
   void run(std::string_view op, Io& io, Context& ctx) final;
 };
