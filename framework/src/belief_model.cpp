@@ -115,24 +115,46 @@ bool clip(const VoxelLattice& L, const Vec3& o, const Vec3& d, double& t0, doubl
 
 }  // namespace
 
-double lookahead_score(const Belief& b, const VoxelGrid& grid, const CameraIntrinsics& k, const Pose& T,
-                       const LookAhead& opt) {
-  const VoxelLattice& L = grid.lattice;
-  if (L.nx != b.lattice.nx || L.ny != b.lattice.ny || L.nz != b.lattice.nz || L.voxel != b.lattice.voxel ||
-      !L.origin.isApprox(b.lattice.origin, 1e-9))
-    throw std::invalid_argument("lookahead_score: the map's lattice differs from the belief's");
-  if (k.width <= 0 || k.height <= 0 || k.fx <= 0 || k.fy <= 0) throw std::invalid_argument("lookahead_score: bad intrinsics");
+LookAheadField lookahead_field(const Belief& b, const LookAhead& opt) {
   const ObservationModel& m = b.model;
-  // Per-cell gain g = w [1 - L^-]; the factor depends only on what the ray meets there.
+  LookAheadField f;
+  f.lattice = b.lattice;
+  f.kappa = m.kappa;
   double uniform = 0;
   if (!opt.belief_weights) {
     std::size_t open = 0;
     for (auto c : b.cleared) open += c == 0;
     uniform = open ? 1.0 / double(open) : 0.0;
   }
+  // Per-cell gain w [1 - L^-]; the factor depends only on what the ray meets there.
   const double gain_free = 1.0 - negative_likelihood(Evidence::Free, m);
   const double gain_surface = 1.0 - negative_likelihood(Evidence::Surface, m);
-  const double inv_cell_volume = 1.0 / b.cell_volume();
+  f.surface_factor = float(gain_surface / gain_free);
+  f.density.assign(b.lattice.size(), 0.f);
+  const double scale = gain_free / b.cell_volume();
+  for (std::size_t i = 0; i < b.cells.size(); ++i) {
+    const double w = opt.belief_weights ? b.weights[i] : (b.cleared[i] ? 0.0 : uniform);
+    f.density[static_cast<std::size_t>(b.cells[i])] = float(w * scale);
+  }
+  return f;
+}
+
+double lookahead_score(const Belief& b, const VoxelGrid& grid, const CameraIntrinsics& k, const Pose& T,
+                       const LookAhead& opt) {
+  return lookahead_score(lookahead_field(b, opt), grid, k, T, opt);
+}
+
+double lookahead_score(const LookAheadField& field, const VoxelGrid& grid, const CameraIntrinsics& k, const Pose& T,
+                       const LookAhead& opt) {
+  const VoxelLattice& L = grid.lattice;
+  const VoxelLattice& B = field.lattice;
+  if (L.nx != B.nx || L.ny != B.ny || L.nz != B.nz || L.voxel != B.voxel || !L.origin.isApprox(B.origin, 1e-9))
+    throw std::invalid_argument("lookahead_score: the map's lattice differs from the belief's");
+  if (k.width <= 0 || k.height <= 0 || k.fx <= 0 || k.fy <= 0) throw std::invalid_argument("lookahead_score: bad intrinsics");
+  const float* dens = field.density.data();
+  const Cell* cells = grid.cells.data();
+  const bool attenuate = opt.sigma_t > 0;
+  const float sigma = float(opt.sigma_t), kappa = float(field.kappa), surface = field.surface_factor;
 
   const int nx = std::max(1, opt.rays_x);
   const int ny = std::max(1, static_cast<int>(std::lround(double(nx) * k.height / k.width)));
@@ -141,7 +163,8 @@ double lookahead_score(const Belief& b, const VoxelGrid& grid, const CameraIntri
   const Mat3 R = T.linear();
   const Vec3 o = T.translation();
   const double vox = L.voxel;
-  const std::int64_t sx = 1, sy = L.nx, sz = static_cast<std::int64_t>(L.nx) * L.ny;
+  const int n[3] = {L.nx, L.ny, L.nz};
+  const std::int64_t stride[3] = {1, L.nx, static_cast<std::int64_t>(L.nx) * L.ny};
   double score = 0;
 
   for (int j = 0; j < ny; ++j)
@@ -151,13 +174,10 @@ double lookahead_score(const Belief& b, const VoxelGrid& grid, const CameraIntri
       const Vec3 d = R * dc;
       double t0 = k.min_depth / cos_t, t1 = k.max_depth / cos_t;
       if (!clip(L, o, d, t0, t1)) continue;
-      const double vol_factor = pixel_solid * cos_t * cos_t * cos_t;  // times t^2 dt
       // Amanatides-Woo traversal from t0.
       const Vec3 g = (o + (t0 + 1e-9) * d - L.origin) / vox;
       int c[3] = {std::clamp(int(std::floor(g.x())), 0, L.nx - 1), std::clamp(int(std::floor(g.y())), 0, L.ny - 1),
                   std::clamp(int(std::floor(g.z())), 0, L.nz - 1)};
-      const int n[3] = {L.nx, L.ny, L.nz};
-      const std::int64_t stride[3] = {sx, sy, sz};
       int step[3];
       double t_max[3], t_delta[3];
       for (int a = 0; a < 3; ++a) {
@@ -175,21 +195,20 @@ double lookahead_score(const Belief& b, const VoxelGrid& grid, const CameraIntri
         }
       }
       std::int64_t idx = L.index(c[0], c[1], c[2]);
-      double t = t0, du = 0, ray_score = 0;
+      double t = t0;
+      float du = 0, ray_score = 0;
       while (t < t1) {
         const int a = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
         const double te = std::min(t_max[a], t1);
-        const double seg = te - t;
-        const Cell cell = grid.cells[static_cast<std::size_t>(idx)];
-        const std::int32_t h = b.slot[static_cast<std::size_t>(idx)];
-        if (h >= 0 && seg > 0) {
-          const double w = opt.belief_weights ? b.weights[h] : (b.cleared[h] ? 0.0 : uniform);
-          if (w > 0) {
-            const double tm = 0.5 * (t + te);
-            const double du_mid = du + (cell == Cell::Unknown ? 0.5 * seg : 0.0);
-            const double Tr = opt.sigma_t > 0 ? transmittance(du_mid, opt.sigma_t, m.kappa) : 1.0;
-            ray_score += w * (cell == Cell::Occupied ? gain_surface : gain_free) * Tr * tm * tm * seg;
-          }
+        const float seg = float(te - t);
+        const Cell cell = cells[idx];
+        const float w = dens[idx];
+        if (w > 0) {
+          const float tm = float(0.5 * (t + te));
+          // Transmittance at the middle of the step: unknown space before it, and half of its own.
+          const float du_mid = du + (cell == Cell::Unknown ? 0.5f * seg : 0.f);
+          const float Tr = attenuate ? kappa + (1 - kappa) * std::exp(-sigma * du_mid) : 1.f;
+          ray_score += w * (cell == Cell::Occupied ? surface : 1.f) * Tr * tm * tm * seg;
         }
         if (cell == Cell::Occupied) break;  // the observed surface ends the ray
         if (cell == Cell::Unknown) du += seg;
@@ -199,9 +218,9 @@ double lookahead_score(const Belief& b, const VoxelGrid& grid, const CameraIntri
         idx += step[a] * stride[a];
         t_max[a] += t_delta[a];
       }
-      score += ray_score * vol_factor;
+      score += double(ray_score) * pixel_solid * cos_t * cos_t * cos_t;
     }
-  return score * inv_cell_volume;
+  return score;
 }
 
 }  // namespace bcse

@@ -93,11 +93,22 @@ BCSE_API void apply_observation(Belief& b, const RgbdFrame& frame, bool missed);
 /// through a hypothesis cell adds its density times the frustum volume the step
 /// covers, so the integral does not depend on how densely the rays sample.
 struct LookAhead {
-  int rays_x = 48;             ///< rays across the image width (rows keep the aspect)
+  int rays_x = 32;             ///< rays across the image width (rows keep the aspect)
   bool belief_weights = true;  ///< false: uniform over uncleared hypotheses
   double sigma_t = 2.0;        ///< 0 switches the transmittance off (T = 1)
 };
 BCSE_API double lookahead_score(const Belief& b, const VoxelGrid& grid, const CameraIntrinsics& k,
+                                const Pose& T_base_camera, const LookAhead& options);
+/// The same for many views: the hypothesis weights laid out on the lattice once
+/// (density per cell, 0 outside Omega), then one call per view.
+struct LookAheadField {
+  VoxelLattice lattice;
+  std::vector<float> density;  ///< w(x) [1 - L^-_free] / cell volume per lattice cell
+  float surface_factor = 1;    ///< [1 - L^-_surface] / [1 - L^-_free], for cells now observed occupied
+  double kappa = 0.33;
+};
+BCSE_API LookAheadField lookahead_field(const Belief& b, const LookAhead& options);
+BCSE_API double lookahead_score(const LookAheadField& field, const VoxelGrid& grid, const CameraIntrinsics& k,
                                 const Pose& T_base_camera, const LookAhead& options);
 
 class BCSE_API BeliefModel : public Stage {
