@@ -1,0 +1,180 @@
+#include "spherical.hpp"
+
+#include <bcse/roles/robot_driver.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace bcse::views {
+
+Pose look_at(const Vec3& eye, const Vec3& target) {
+  const Vec3 z = (target - eye).normalized();
+  Vec3 x = z.cross(Vec3::UnitZ());
+  if (x.norm() < 1e-6) x = Vec3::UnitX();  // straight down or up: any right vector
+  x.normalize();
+  Pose T = Pose::Identity();
+  T.linear() << x, z.cross(x), z;
+  T.translation() = eye;
+  return T;
+}
+
+Vec3 on_sphere(const Vec3& c, double r, double el, double az) {
+  return c + r * Vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+}
+
+std::vector<Vec3> belief_regions(const Belief& b, double block, int count) {
+  struct Acc {
+    double m = 0;
+    Vec3 s = Vec3::Zero();
+  };
+  std::map<std::array<int, 3>, Acc> blocks;  // ordered: deterministic ties
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    const Vec3 p = b.point(i);
+    const std::array<int, 3> key{int(std::floor(p.x() / block)), int(std::floor(p.y() / block)),
+                                 int(std::floor(p.z() / block))};
+    Acc& a = blocks[key];
+    a.m += b.weights[i];
+    a.s += b.weights[i] * p;
+  }
+  std::vector<std::pair<double, Vec3>> ranked;
+  for (const auto& [k, a] : blocks)
+    if (a.m > 0) ranked.emplace_back(a.m, a.s / a.m);
+  std::stable_sort(ranked.begin(), ranked.end(), [](auto& x, auto& y) { return x.first > y.first; });
+  std::vector<Vec3> out;
+  for (const auto& [m, c] : ranked) {
+    if (int(out.size()) >= count) break;
+    if (std::all_of(out.begin(), out.end(), [&](const Vec3& o) { return (o - c).norm() >= block; })) out.push_back(c);
+  }
+  return out;
+}
+
+ViewList keep_feasible(const std::vector<Pose>& candidates, const Map& map, const Feasibility& f, Context& ctx,
+                       const std::string& who) {
+  RobotDriver* robot = ctx.robot();
+  if (!robot) throw std::runtime_error(who + " needs a robot driver in the pipeline to check reachability");
+  const CollisionPolicy policy{map.bounds(), false};
+  ViewList out;
+  int checks = 0, blocked = 0, far = 0, unreachable = 0;
+  for (const Pose& T : candidates) {
+    if (int(out.size()) >= f.max_views || checks >= f.max_checks) break;
+    const Vec3 p = T.translation();
+    if (p.norm() > f.max_reach || p.z() < f.min_height) {
+      ++far;
+      continue;
+    }
+    // The camera body is gripper-like: unknown space inside the workspace blocks it.
+    if (policy.blocks(map.state(p), p, BodyKind::Gripper)) {
+      ++blocked;
+      continue;
+    }
+    ++checks;
+    auto q = robot->reach_camera(T, ctx);
+    if (!q) {
+      ++unreachable;
+      continue;
+    }
+    ViewCandidate v;
+    v.T_base_camera = T;
+    v.joints = std::move(*q);
+    out.push_back(std::move(v));
+  }
+  std::ostringstream s;
+  s << out.size() << " feasible views of " << candidates.size() << " candidates (" << far << " out of reach, "
+    << blocked << " in blocked cells, " << unreachable << " without a collision-free IK solution, " << checks
+    << " driver checks)";
+  ctx.log(LogLevel::Info, s.str());
+  return out;
+}
+
+namespace {
+std::vector<ParamSpec> feasibility_params(int max_views, int max_checks) {
+  return {param_double("max_reach", 0.85, 0.1, 5.0, "farthest camera position from the arm's base (m), checked first"),
+          param_double("min_height", 0.05, -1.0, 5.0, "lowest camera height above the table (base z = 0) (m)"),
+          param_int("max_checks", max_checks, 1, 10000, "driver reachability checks per call at most"),
+          param_int("max_views", max_views, 1, 10000, "feasible views returned at most")};
+}
+Feasibility read_feasibility(const Params& p) {
+  return {p.get_double("max_reach"), p.get_double("min_height"), int(p.get_int("max_checks")),
+          int(p.get_int("max_views"))};
+}
+}  // namespace
+
+StageSpec BeliefGuided::spec() {
+  auto p = feasibility_params(16, 40);
+  p.push_back(param_double("region_size", 0.06, 0.005, 1.0, "block size (m) over which belief mass is pooled into regions"));
+  p.push_back(param_int("regions", 3, 1, 64, "high-mass regions looked at"));
+  p.push_back(param_list("radii", {0.3, 0.4}, "camera distances from a region's centre (m)"));
+  p.push_back(param_list("elevations", {40, 60, 80}, "camera elevations above the horizontal (deg)"));
+  p.push_back(param_int("azimuths", 8, 1, 72, "azimuths per elevation"));
+  return {.type = "view_generator.belief_guided",
+          .description = "feasible views looking at the belief's high-mass regions from reachable distances",
+          .params = p};
+}
+
+void BeliefGuided::configure(const Params& p, Context&) {
+  f_ = read_feasibility(p);
+  block_ = p.get_double("region_size");
+  regions_ = int(p.get_int("regions"));
+  radii_ = p.get_list("radii");
+  elevations_ = p.get_list("elevations");
+  azimuths_ = int(p.get_int("azimuths"));
+  if (radii_.empty() || elevations_.empty()) throw std::invalid_argument("radii and elevations must not be empty");
+}
+
+std::vector<Pose> BeliefGuided::candidates(const Belief& b) const {
+  const auto centres = belief_regions(b, block_, regions_);
+  // Round robin over regions (heaviest first), then elevations and azimuths, so a
+  // limited number of checks still spreads over regions and sides.
+  std::vector<std::vector<Pose>> per(centres.size());
+  for (std::size_t r = 0; r < centres.size(); ++r)
+    for (double el : elevations_)
+      for (int a = 0; a < azimuths_; ++a)
+        for (double rad : radii_) {
+          // Start the azimuths facing the robot base (the arm reaches that side best).
+          const double az0 = std::atan2(-centres[r].y(), -centres[r].x());
+          const double az = az0 + 2 * M_PI * ((a % 2 ? -1 : 1) * ((a + 1) / 2)) / azimuths_;
+          per[r].push_back(look_at(on_sphere(centres[r], rad, el * M_PI / 180, az), centres[r]));
+        }
+  std::vector<Pose> out;
+  for (std::size_t i = 0;; ++i) {
+    bool any = false;
+    for (auto& v : per)
+      if (i < v.size()) out.push_back(v[i]), any = true;
+    if (!any) break;
+  }
+  return out;
+}
+
+ViewList BeliefGuided::generate(const ViewRequest& req, Context& ctx) {
+  if (!req.belief) throw std::runtime_error("view_generator.belief_guided needs the belief (bind its 'belief' input)");
+  return keep_feasible(candidates(*req.belief), req.map, f_, ctx, "view_generator.belief_guided");
+}
+
+StageSpec TargetSphere::spec() {
+  return {.type = "view_generator.target_sphere",
+          .description = "Breyer et al.: 16 feasible views on a half sphere around the target box",
+          .params = feasibility_params(16, 16)};
+}
+
+void TargetSphere::configure(const Params& p, Context&) { f_ = read_feasibility(p); }
+
+std::vector<Pose> TargetSphere::candidates(const OrientedBox3& box) {
+  // Height of the box along the base z axis.
+  const double h = (box.rotation.row(2).cwiseAbs() * box.extents)(0);
+  const double r = 0.5 * h + 0.3;
+  std::vector<Pose> out;
+  for (double theta : {15.0, 30.0})
+    for (int a = 0; a < 8; ++a)
+      out.push_back(look_at(on_sphere(box.center, r, M_PI / 2 - theta * M_PI / 180, a * 2 * M_PI / 8), box.center));
+  return out;
+}
+
+ViewList TargetSphere::generate(const ViewRequest& req, Context& ctx) {
+  if (!req.box) throw std::runtime_error("view_generator.target_sphere needs the target box (bind its 'box' input)");
+  return keep_feasible(candidates(*req.box), req.map, f_, ctx, "view_generator.target_sphere");
+}
+
+}  // namespace bcse::views
