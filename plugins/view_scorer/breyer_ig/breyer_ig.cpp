@@ -72,7 +72,9 @@ StageSpec BreyerIg::spec() {
           .description = "Breyer et al. 2022: unique rear-side voxels (-trunc < sdf < 0) inside the target box seen by a view",
           .params = {param_int("downsample", 10, 1, 64, "one ray every this many pixels"),
                      param_double("truncation", 0.03, 1e-4, 1.0, "TSDF truncation (m): rear side is -truncation < sdf < 0"),
-                     param_double("step_voxels", std::sqrt(3.0), 0.1, 10.0, "ray step in voxels")},
+                     param_double("step_voxels", std::sqrt(3.0), 0.1, 10.0, "ray step in voxels"),
+                     param_int("min_gain", 0, 0, 1000000,
+                               "views gaining fewer voxels are dropped (Breyer et al. stop under 10); 0 keeps all")},
           .requires_features = {"map:signed_distance"}};
 }
 
@@ -80,6 +82,7 @@ void BreyerIg::configure(const Params& p, Context&) {
   opt_.downsample = static_cast<int>(p.get_int("downsample"));
   opt_.truncation = p.get_double("truncation");
   opt_.step_voxels = p.get_double("step_voxels");
+  min_gain_ = int(p.get_int("min_gain"));
 }
 
 void BreyerIg::score(ViewList& views, const ViewRequest& req, Context& ctx) {
@@ -94,9 +97,12 @@ void BreyerIg::score(ViewList& views, const ViewRequest& req, Context& ctx) {
     v.score = breyer_gain(grid, *req.box, req.camera->intrinsics, v.T_base_camera, opt_, stamp, ++id);
     best = std::max(best, int(v.score));
   }
+  const auto before = views.size();
+  std::erase_if(views, [&](const ViewCandidate& v) { return v.score < min_gain_; });
   std::ostringstream s;
-  s << views.size() << " views scored, best gain " << best << " voxels";
-  ctx.log(LogLevel::Debug, s.str());
+  s << before << " views scored, best gain " << best << " voxels, " << before - views.size() << " dropped under "
+    << min_gain_;
+  ctx.log(LogLevel::Info, s.str());
 }
 
 }  // namespace bcse::views

@@ -29,6 +29,7 @@ class BreyerIg : public ViewScorer {
 
  private:
   BreyerOptions opt_;
+  int min_gain_ = 0;
 };
 
 }  // namespace bcse::views

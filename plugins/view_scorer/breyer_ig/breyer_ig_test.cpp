@@ -78,6 +78,19 @@ TEST(BreyerIg, StageRanksByGainAndNeedsSignedDistances) {
   EXPECT_DOUBLE_EQ(out.at("best_score").as<double>(), 120.0);
   EXPECT_DOUBLE_EQ(out.at("ranked").as<ViewList>().back().score, 0.0);
 
+  // With Breyer et al.'s stop rule, views under 10 voxels are dropped.
+  auto stop = bcse::testing::StageHarness::of<views::BreyerIg>({{"downsample", "1"}, {"step_voxels", "0.25"}, {"min_gain", "10"}});
+  auto kept = stop.run("score", {{"views", Value::make(ViewList{away, above})},
+                                 {"map", Value::share<Map>(std::make_shared<GridMap>(rear_side_map()))},
+                                 {"box", Value::make(box)},
+                                 {"frame", Value::make(camera_above())}});
+  EXPECT_EQ(kept.at("ranked").as<ViewList>().size(), 1u);
+  auto gone = stop.run("score", {{"views", Value::make(ViewList{away})},
+                                 {"map", Value::share<Map>(std::make_shared<GridMap>(rear_side_map()))},
+                                 {"box", Value::make(box)},
+                                 {"frame", Value::make(camera_above())}});
+  EXPECT_TRUE(gone.at("none").as<bool>());
+
   GridMap no_sdf(GridMap::make(Vec3(0, 0, 0), 0.01, 4, 4, 4, Cell::Unknown));
   try {
     h.run("score", {{"views", Value::make(ViewList{above})},
