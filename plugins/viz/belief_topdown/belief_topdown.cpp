@@ -146,6 +146,10 @@ void BeliefTopdown::run(std::string_view, Io& io, Context& ctx) {
   const std::filesystem::path path = ctx.output_dir() / name;
   if (!stbi_write_png(path.c_str(), img.width, img.height, 3, img.data.data(), img.width * 3))
     throw std::runtime_error("viz.belief_topdown: cannot write " + path.string());
+  if (box) {
+    // Evaluation: how the belief tracks the truth from step to step.
+    ctx.log(LogLevel::Info, std::string(name) + ": belief mass in the true target box " + std::to_string(b.mass_in(*box)));
+  }
   io.out("picture", path.string());
 }
 

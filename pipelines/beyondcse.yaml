@@ -1,0 +1,159 @@
+# The paper's method: event-referential grasping with event-conditioned active
+# perception (video reasoning, then, when the target is hidden, a TSDF map, an
+# event-prior belief over the admissible workspace Omega, feasible belief-guided
+# views scored by Eq. 5, executed, integrated, Point on every new view, Eq. 6
+# updates), the same grasp stack as the main job.
+#
+# The event track P comes from truth.event_track (the target's true visible
+# positions over the history, through the ground-truth door) until video
+# reasoning's track recovery lands. The oracle reasoner and the metrics read
+# ground truth too; the run record marks all of them.
+#
+# The view budget is the loop's budget: --set view_search.budget=N. Each
+# iteration executes at most one view; views are counted after the initial
+# observation.
+bcse: 1
+name: beyondcse
+description: Event-conditioned active perception (belief, feasible views, transmittance-aware scoring, Bayesian update) after video reasoning.
+stages:
+  robot:
+    plugin: robot_driver.sim
+  reasoner:
+    plugin: reasoner.oracle
+    params: {miss_rate: 0.0, pixel_noise: 1.0}
+  lift:
+    plugin: std.lift
+  localization:
+    plugin: metric.localization
+  grasp_metric:
+    plugin: metric.grasp
+  grasps:
+    plugin: grasp.topdown
+  mapping:
+    plugin: mapping.tsdf
+  event_track:
+    plugin: truth.event_track
+  belief:
+    plugin: belief.event_prior
+  views:
+    plugin: view_generator.belief_guided
+  scorer:
+    plugin: view_scorer.belief_visibility
+  picture:
+    plugin: viz.belief_topdown
+  true_box:
+    plugin: truth.target_box
+  yes:
+    plugin: std.flag
+    params: {value: true}
+  no:
+    plugin: std.flag
+    params: {value: false}
+  no_point:
+    plugin: std.text
+    params: {text: "no valid depth at the pointed pixel"}
+  no_view:
+    plugin: std.text
+    params: {text: "no feasible view remains"}
+  not_found:
+    plugin: std.text
+    params: {text: "target not found within the view budget"}
+program:
+  - call: robot.history                 # video, initial
+  - call: reasoner.record               # events
+  - call: reasoner.select               # target, cue
+  - call: reasoner.locate               # initial_box, found
+    in: {frame: initial}
+    out: {box: initial_box}
+  - call: reasoner.point                # Point in the crop first ...
+    in: {frame: initial, box: initial_box}
+  - if: not visible                     # ... then in the full image
+    then:
+      - call: reasoner.point
+        in: {frame: initial}
+  - if: visible
+    then:
+      - call: lift.lift                 # point (p*), valid
+        in: {frame: initial}
+      - call: localization.check        # inside, distance
+      - if: valid
+        then:
+          - call: grasps.propose
+          - call: robot.grasp           # lifted, reason
+          - call: grasp_metric.check    # success, grasped
+        else:
+          - call: no.get
+            out: {value: success}
+          - call: no_point.get
+            out: {value: reason}
+    else:
+      - call: mapping.create            # map M_0
+        in: {frame: initial}
+      - call: event_track.track         # track P, valid
+      - call: belief.init               # belief b_0
+      - call: true_box.get              # evaluation only: drawn into eval_*.png
+        out: {box: true_box}
+      - loop: view_search
+        budget: 8
+        until: stop
+        do:
+          - call: views.generate        # views, none
+          - if: none
+            then:
+              - call: yes.get
+                out: {value: stop}
+              - call: no.get
+                out: {value: success}
+              - call: no_view.get
+                out: {value: reason}
+            else:
+              - call: scorer.score      # ranked, best
+                in: {views: views, frame: initial}
+              - call: picture.draw      # eval picture: b_t, scored views, chosen view, true box
+                in: {views: ranked, best: best, box: true_box}
+              - call: robot.move_camera # moved, reason
+                in: {view: best}
+              - if: not moved
+                then:
+                  - call: yes.get
+                    out: {value: stop}
+                  - call: no.get
+                    out: {value: success}
+                else:
+                  - call: robot.observe         # frame
+                  - call: mapping.integrate     # keyframe
+                    in: {frame: frame}
+                  - call: reasoner.point        # pixel, visible
+                    in: {frame: frame}
+                  - if: visible
+                    then:
+                      - call: yes.get
+                        out: {value: stop}
+                      - call: lift.lift         # point (p*), valid
+                        in: {frame: frame}
+                      - call: localization.check
+                      - if: valid
+                        then:
+                          - call: grasps.propose
+                          - call: robot.grasp
+                          - call: grasp_metric.check
+                        else:
+                          - call: no.get
+                            out: {value: success}
+                          - call: no_point.get
+                            out: {value: reason}
+                    else:
+                      - call: yes.get
+                        out: {value: missed}
+                      - call: belief.update     # Eq. 6 in place
+                        in: {frame: frame, missed: missed}
+                      - call: no.get
+                        out: {value: stop}
+                      - call: no.get
+                        out: {value: success}
+                      - call: not_found.get
+                        out: {value: reason}
+result:
+  success: success
+  cause: reason
+  record: [target, cue, visible, success, reason]
