@@ -91,6 +91,7 @@ program:
         in: {frame: initial}
       - call: event_track.track         # track P, valid
       - call: belief.init               # belief b_0
+        in: {track: track}
       - call: true_box.get              # evaluation only: drawn into eval_*.png
         out: {box: true_box}
       - loop: view_search
@@ -98,6 +99,7 @@ program:
         until: stop
         do:
           - call: views.generate        # views, none
+            in: {belief: belief}
           - if: none
             then:
               - call: yes.get
@@ -108,7 +110,7 @@ program:
                 out: {value: reason}
             else:
               - call: scorer.score      # ranked, best
-                in: {views: views, frame: initial}
+                in: {views: views, belief: belief, frame: initial}
               - call: picture.draw      # eval picture: b_t, scored views, chosen view, true box
                 in: {views: ranked, best: best, box: true_box}
               - call: robot.move_camera # moved, reason
