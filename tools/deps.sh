@@ -14,7 +14,9 @@ PKGS=(
   # simulated world and robot
   libembree-dev libtbb-dev libbullet-dev liburdfdom-dev liborocos-kdl-dev libassimp-dev
   # MLLM client
-  libcpp-httplib-dev
+  libcpp-httplib-dev libssl-dev
+  # images and point tracking (inside the plugins that need them)
+  libopencv-dev
 )
 # clang only for the fuzz target; optional elsewhere but installed in CI so the fuzzer runs
 if [[ "${BCSE_WITH_CLANG:-1}" == 1 ]]; then PKGS+=(clang libclang-rt-14-dev); fi

@@ -1,4 +1,6 @@
 bcse_add_plugin(bcse_std SOURCES std_plugin.cpp lift.cpp basic.cpp)
 if(BCSE_BUILD_TESTS)
-  bcse_add_plugin_test(std_plugin_test PLUGIN bcse_std SOURCES std_plugin_test.cpp)
+  bcse_add_plugin_test(std_plugin_test PLUGIN bcse_std SOURCES std_plugin_test.cpp lift_shared_test.cpp)
+  target_include_directories(std_plugin_test SYSTEM PRIVATE /usr/include/stb)
+  target_compile_definitions(std_plugin_test PRIVATE BCSE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 endif()

@@ -8,7 +8,8 @@
 namespace bcse::std_stages {
 
 /// Lifts an image pixel to a 3D point in the base frame with valid depth
-/// (the median of the valid depths in a small window) and the camera pose.
+/// (the median of the valid depths in a small window, grown on a hole up to
+/// max_radius) and the camera pose.
 class Lift : public Stage {
  public:
   static StageSpec spec();
@@ -17,6 +18,7 @@ class Lift : public Stage {
 
  private:
   int window_ = 2;
+  int max_radius_ = 8;
 };
 
 /// A seeded coin: `draw` is true with probability p. For toy pipelines and tests

@@ -82,3 +82,16 @@ TEST(StdText, GivesItsConstant) {
   EXPECT_EQ(StageHarness::of<std_stages::Text>({{"text", "not visible"}}).run("get").at("value").as<std::string>(),
             "not visible");
 }
+
+TEST(StdLift, AHoleAtThePixelTakesItsNearestValidNeighbours) {
+  RgbdFrame f = flat_frame(0.0f);
+  for (int v = 0; v < 48; ++v) f.depth.at(30, v) = 2.0f;  // a near surface 5 px left of the pixel
+  for (int v = 0; v < 48; ++v) f.depth.at(42, v) = 4.0f;  // a far one 7 px right
+  auto h = StageHarness::of<std_stages::Lift>({{"window", "1"}, {"max_radius", "8"}});
+  auto out = h.run("lift", {{"pixel", Value::make(Pixel{35.5, 20.5})}, {"frame", Value::make(f)}});
+  ASSERT_TRUE(out.at("valid").as<bool>());
+  EXPECT_NEAR(out.at("point").as<Vec3>().z(), 3.0 + 2.0, 1e-9);  // the nearest valid depth, not the median of both
+  auto h4 = StageHarness::of<std_stages::Lift>({{"window", "1"}, {"max_radius", "4"}});
+  out = h4.run("lift", {{"pixel", Value::make(Pixel{35.5, 20.5})}, {"frame", Value::make(f)}});
+  EXPECT_FALSE(out.at("valid").as<bool>());  // nothing valid within 4 px: refused
+}
