@@ -17,6 +17,9 @@ stages:
   reasoner:
     plugin: reasoner.oracle
     params: {miss_rate: 0.0, pixel_noise: 1.0}
+  expand:
+    plugin: video.expand_box            # Point's expanded crop
+    params: {factor: 2.0}
   lift:
     plugin: std.lift
   localization:
@@ -40,11 +43,19 @@ program:
   - call: reasoner.locate               # box, found
     in: {frame: initial}
   - call: reasoner.point                # Point in the crop first ...
-    in: {frame: initial, box: box}
-  - if: not visible                     # ... then in the full image
+    in: {frame: initial, box: box}      # (the full image when Locate found no box)
+  - if: not visible
     then:
-      - call: reasoner.point
-        in: {frame: initial}
+      - if: found
+        then:
+          - call: expand.expand         # ... then in an expanded crop ...
+            in: {box: box, frame: initial}
+          - call: reasoner.point
+            in: {frame: initial, box: expanded}
+          - if: not visible             # ... then in the full image
+            then:
+              - call: reasoner.point
+                in: {frame: initial}
   - if: visible
     then:
       - call: lift.lift                 # point (p*), valid

@@ -8,6 +8,7 @@ add_executable(bcse
   bcse/cmd_plugins.cpp
   bcse/cmd_validate.cpp
   bcse/cmd_run.cpp
+  bcse/cmd_reason.cpp
 )
 target_link_libraries(bcse PRIVATE bcse_core CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 if(TARGET bcse_world)

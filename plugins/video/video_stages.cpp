@@ -91,7 +91,9 @@ StageSpec Tracks::spec() {
           .params = {param_int("window", 2, 0, 20, "half-size of the window whose median valid depth lifts a sample"),
                      param_int("max_radius", 8, 0, 50, "on a hole the window grows up to this half-size"),
                      param_int("min_points", 1, 1, 100000, "fewest lifted samples for a valid event track")},
-          .ops = {{"query", "pixel -> a one-point query list",
+          .ops = {{"none", "an empty event track (the target was never seen: a uniform prior)",
+                   {out_port("track", "Track3D", "the empty track"), out_port("valid", "bool", "false")}},
+                  {"query", "pixel -> a one-point query list",
                    {in_port("pixel", "Pixel", "pixel"), out_port("queries", "PixelList", "the pixel as a query list")}},
                   {"at_end", "whether the first track is seen in the last frame",
                    {tracks(), out_port("visible_at_end", "bool", "seen in the last frame")}},
@@ -113,6 +115,11 @@ void Tracks::configure(const Params& p, Context&) {
 }
 
 void Tracks::run(std::string_view op, Io& io, Context&) {
+  if (op == "none") {
+    io.out("track", Track3D{});
+    io.out("valid", false);
+    return;
+  }
   if (op == "query") {
     io.out("queries", PixelList{io.in<Pixel>("pixel")});
     return;

@@ -28,8 +28,9 @@ if(BCSE_BUILD_TESTS)
   target_compile_definitions(reasoner_openai_test PRIVATE
     BCSE_OPENAI_PROMPTS="${CMAKE_CURRENT_SOURCE_DIR}/prompts"
     BCSE_OPENAI_TESTDATA="${CMAKE_CURRENT_SOURCE_DIR}/testdata"
-    BCSE_PLUGIN_DIR="${BCSE_PLUGIN_OUTPUT_DIR}" BCSE_SCENES="${PROJECT_SOURCE_DIR}/scenes")
-  foreach(dep bcse_robot_sim bcse_std bcse_metric bcse_reasoner_openai)
+    BCSE_PLUGIN_DIR="${BCSE_PLUGIN_OUTPUT_DIR}" BCSE_SCENES="${PROJECT_SOURCE_DIR}/scenes"
+    BCSE_PIPELINES="${PROJECT_SOURCE_DIR}/pipelines" BCSE_BIN="${CMAKE_BINARY_DIR}/bin/bcse")
+  foreach(dep bcse_robot_sim bcse_std bcse_metric bcse_reasoner_openai bcse_robot_video bcse_video bcse)
     if(TARGET ${dep})
       add_dependencies(reasoner_openai_test ${dep})
     endif()

@@ -60,7 +60,7 @@ class FakeServer {
     });
     port_ = server_.bind_to_any_port("127.0.0.1");
     thread_ = std::thread([this] { server_.listen_after_bind(); });
-    server_.wait_until_ready();
+    while (!server_.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   ~FakeServer() { stop(); }
   void stop() {
@@ -131,12 +131,12 @@ fs::path temp_dir(const std::string& name) {
   return d;
 }
 
-testing::StageHarness reasoner(const std::string& endpoint, std::map<std::string, std::string> extra = {}) {
+bcse::testing::StageHarness reasoner(const std::string& endpoint, std::map<std::string, std::string> extra = {}) {
   std::map<std::string, std::string> p = {{"endpoint", endpoint},     {"model", "qwen3-vl-test"},
                                           {"prompts_dir", BCSE_OPENAI_PROMPTS}, {"frames", "8"},
                                           {"timeout", "2"},            {"backoff", "0"}};
   for (auto& [k, v] : extra) p[k] = v;
-  return testing::StageHarness::of<OpenAiReasoner>(p);
+  return bcse::testing::StageHarness::of<OpenAiReasoner>(p);
 }
 
 const char* kRecord = R"({"events": [{"action": "pick_and_place", "object": "pink mug", "other": "", "t_start": 1.0, "t_end": 2.5}]})";
@@ -192,7 +192,10 @@ TEST(ReasonerOpenAi, LocateAndPointMapTheModelsCoordinatesToFullImagePixels) {
                                       {"frame", frame}});
     ASSERT_TRUE(loc.at("found").as<bool>());
     const Box2D b = loc.at("box").as<Box2D>();
-    EXPECT_NEAR(b.x0, 50, 1e-9), EXPECT_NEAR(b.y0, 50, 1e-9), EXPECT_NEAR(b.x1, 150, 1e-9), EXPECT_NEAR(b.y1, 100, 1e-9);
+    EXPECT_NEAR(b.x0, 50, 1e-9);
+    EXPECT_NEAR(b.y0, 50, 1e-9);
+    EXPECT_NEAR(b.x1, 150, 1e-9);
+    EXPECT_NEAR(b.y1, 100, 1e-9);
     EXPECT_EQ(images_in(server.requests().back()), 4 + 1);  // the video, then the scene now
     // Point inside that crop: [500, 250] of the crop -> (50 + 0.5*100, 50 + 0.25*50)
     const auto pt = h.run("point", {{"target", Value::make<std::string>("mug")}, {"frame", frame}, {"box", loc.at("box")}});
@@ -248,7 +251,7 @@ TEST(ReasonerOpenAi, AMalformedAnswerIsRetriedOnceQuotingTheErrorThenFailsClearl
 
 TEST(ReasonerOpenAi, HttpFailuresAreRetriedWithBackoffThenReportedClearly) {
   const Video v = gradient_video(2);
-  auto expect_failure = [&](testing::StageHarness& h, const std::string& what) {
+  auto expect_failure = [&](bcse::testing::StageHarness& h, const std::string& what) {
     std::vector<double> waits;
     static_cast<OpenAiReasoner&>(h.stage()).client().sleep = [&](double s) { waits.push_back(s); };
     try {
@@ -390,4 +393,103 @@ TEST(ReasonerOpenAi, RecordedAnswersDriveASimulatedEpisodeEndToEnd) {
       ss << is.rdbuf();
       EXPECT_EQ(ss.str().find(kKey), std::string::npos) << f.path();
     }
+}
+
+namespace {
+
+fs::path frame_folder(const std::string& name, int frames) {
+  const fs::path d = temp_dir(name);
+  for (int i = 0; i < frames; ++i) {
+    ColorImage c(200, 100, 3);
+    for (int y = 0; y < 100; ++y)
+      for (int x = 0; x < 200; ++x) c.at(x, y, 0) = std::uint8_t(x), c.at(x, y, 1) = std::uint8_t(2 * y + i);
+    const EncodedImage e = encode_jpeg(c, crop_rect(c, nullptr), 1000, 95);
+    std::ofstream(d / ("frame_" + std::to_string(100 + i) + ".jpg"), std::ios::binary) << e.jpeg;
+  }
+  return d;
+}
+
+/// "pixels of the image (W x H" in the prompt names the size of the image Point was sent.
+std::string sent_size(const json& req) {
+  const std::string t = all_text(req);
+  const auto a = t.find("pixels of the image (");
+  if (a == std::string::npos) return "?";
+  const auto b = t.find(',', a);
+  return t.substr(a + 21, b - a - 21);
+}
+
+fs::path project_pipelines() { return fs::path(BCSE_PIPELINES); }
+
+}  // namespace
+
+// The grounding of pipelines/reason.yaml, on a plain frame folder: Point in the
+// located crop, then an expanded crop, then the full image; each path taken.
+TEST(ReasonerOpenAi, GroundingFallsBackFromCropToExpandedCropToFullImage) {
+  Registry reg;
+  load_plugins({fs::path(BCSE_PLUGIN_DIR)}, reg);
+  if (!reg.find("robot_driver.video") || !reg.find("video.expand_box") || !reg.find("reasoner.openai"))
+    GTEST_SKIP() << "needs the robot_driver.video, video and reasoner.openai modules";
+  const fs::path frames = frame_folder("grounding", 5);
+  struct Case {
+    int misses;                       // Point answers NOT_VISIBLE this many times first
+    std::vector<std::string> sizes;   // the images Point was sent, in order
+    Pixel pixel;                      // [20, 10] in pixels of the last image sent, in the full image
+  };
+  // Locate: [80, 40, 120, 60] of the 200 x 100 image; expanded x2: [60, 30, 140, 70].
+  const std::vector<Case> cases = {{0, {"40 x 20"}, {100, 50}},
+                                   {1, {"40 x 20", "80 x 40"}, {80, 40}},
+                                   {2, {"40 x 20", "80 x 40", "200 x 100"}, {20, 10}},
+                                   {3, {"40 x 20", "80 x 40", "200 x 100"}, {0, 0}}};
+  for (const Case& c : cases) {
+    std::atomic<int> points{0};
+    FakeServer server([&](const json& r) {
+      const std::string op = op_of(r);
+      if (op == "locate") return std::pair{200, std::string(R"({"found": true, "box": [80, 40, 120, 60]})")};
+      if (op == "point")
+        return std::pair{200, std::string(points++ < c.misses ? R"({"visible": false, "point": [0, 0]})"
+                                                                : R"({"visible": true, "point": [20, 10]})")};
+      return good(r);
+    });
+    const fs::path out = temp_dir("grounding_run");
+    const Pipeline p = load_pipeline(project_pipelines() / "reason.yaml", reg,
+                                     {{"reasoner.endpoint", server.endpoint()}, {"reasoner.cache", "off"},
+                                      {"reasoner.coordinates", "pixels"}, {"reasoner.prompts_dir", BCSE_OPENAI_PROMPTS},
+                                      {"robot.instruction", "pick up the mug"}});
+    const RunSummary s = run_pipeline(p, reg, {.scene = frames.string(), .out_dir = out});
+    ASSERT_EQ(s.episodes.size(), 1u);
+    ASSERT_NE(s.episodes[0].status, EpisodeResult::Status::Error) << s.episodes[0].cause;
+    std::vector<std::string> sizes;
+    for (const auto& r : server.requests())
+      if (op_of(r) == "point") sizes.push_back(sent_size(r));
+    EXPECT_EQ(sizes, c.sizes) << c.misses << " misses";
+    const json v = json::parse(s.episodes[0].values_json);
+    EXPECT_EQ(v.at("visible").get<bool>(), c.misses < 3);
+    if (c.misses < 3) {
+      EXPECT_NEAR(v.at("pixel")[0].get<double>(), c.pixel.u, 1e-9);
+      EXPECT_NEAR(v.at("pixel")[1].get<double>(), c.pixel.v, 1e-9);
+    }
+    EXPECT_TRUE(fs::exists(out / "episode-0" / "reasoner.frames_seen.jpg"));
+    EXPECT_TRUE(fs::exists(out / "episode-0" / ("reasoner.point_" + std::to_string(c.sizes.size()) + ".jpg")));
+  }
+}
+
+// `bcse reason` on a folder of frames writes the record, the selection and the pictures.
+TEST(ReasonerOpenAi, BcseReasonWritesTheRecordSelectionAndPictures) {
+  if (!fs::exists(BCSE_BIN)) GTEST_SKIP() << "needs the bcse binary";
+  const fs::path frames = frame_folder("cli", 6), out = temp_dir("cli_out");
+  FakeServer server(good);
+  const std::string cmd = std::string(BCSE_BIN) + " reason " + frames.string() +
+                          " \"pick up the handle of the first mug\" --out " + out.string() +
+                          " --set reasoner.endpoint=" + server.endpoint() + " --set reasoner.cache=off > " +
+                          (out / "stdout.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << std::ifstream(out / "stdout.txt").rdbuf();
+  const json v = json::parse(std::ifstream(out / "reason.json"));
+  EXPECT_EQ(v.at("target"), "the handle of the pink mug");
+  EXPECT_EQ(v.at("events").size(), 1u);
+  // Locate [250, 500, 750, 1000] of 200 x 100 -> box [50, 50, 150, 100]; Point [500, 250] of it -> (100, 62.5).
+  EXPECT_NEAR(v.at("pixel")[0].get<double>(), 100.0, 1e-9);
+  EXPECT_NEAR(v.at("pixel")[1].get<double>(), 62.5, 1e-9);
+  EXPECT_TRUE(fs::exists(out / "frames_seen.jpg"));
+  EXPECT_TRUE(fs::exists(out / "last_frame_point.jpg"));
+  EXPECT_EQ(images_in(server.requests().front()), 6);
 }

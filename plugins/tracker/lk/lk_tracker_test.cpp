@@ -133,7 +133,7 @@ TEST(TrackerLk, TapVidScoresAgainstTrueTracksOnASimulatedHistory) {
   const StageType* sim = reg.find("robot_driver.sim");
   const StageType* oracle = reg.find("tracker.oracle");
   if (!sim || !oracle) GTEST_SKIP() << "needs the robot_driver.sim and tracker.oracle modules";
-  testing::StageHarness driver(sim->spec, sim->factory(),
+  bcse::testing::StageHarness driver(sim->spec, sim->factory(),
                                {{"scene", std::string(BCSE_SCENES) + "/occluded/occluded_1.yaml"},
                                 {"history_speed", "3.0"}});
   auto& d = dynamic_cast<RobotDriver&>(driver.stage());
@@ -142,7 +142,7 @@ TEST(TrackerLk, TapVidScoresAgainstTrueTracksOnASimulatedHistory) {
   const Video video = driver.run("history").at("video").as<Video>();
   ASSERT_GT(video.frames.size(), 20u);
   const RgbdFrame& last = *video.frames.back();
-  testing::StageHarness truth(oracle->spec, oracle->factory());
+  bcse::testing::StageHarness truth(oracle->spec, oracle->factory());
   truth.set_ground_truth(d.ground_truth());
   tracker_lk::LkTracker lk_stage;
   for (const std::int64_t qf : {std::int64_t(0), std::int64_t(video.frames.size() / 2)}) {
