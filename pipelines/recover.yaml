@@ -47,6 +47,7 @@ subprograms:
       - set: {from_frame: -1}
       - for: k                          # sampled past frames, most recent first
         in: range(len(video) - 2, -1, -step)
+        budget: 1000
         until: recovered
         do:
           - call: frames.at

@@ -10,9 +10,12 @@ if(BCSE_BUILD_TESTS)
     LIBRARIES opencv_imgcodecs)
   target_compile_definitions(tracker_lk_test PRIVATE BCSE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     BCSE_PLUGIN_DIR="${BCSE_PLUGIN_OUTPUT_DIR}" BCSE_SCENES="${PROJECT_SOURCE_DIR}/scenes")
+  bcse_add_plugin_test(tracker_lk_sim_test PLUGIN bcse_tracker_lk SOURCES lk_tracker_sim_test.cpp LABELS slow)
+  target_compile_definitions(tracker_lk_sim_test PRIVATE
+    BCSE_PLUGIN_DIR="${BCSE_PLUGIN_OUTPUT_DIR}" BCSE_SCENES="${PROJECT_SOURCE_DIR}/scenes")
   foreach(dep bcse_tracker_oracle bcse_robot_sim)
     if(TARGET ${dep})
-      add_dependencies(tracker_lk_test ${dep})
+      add_dependencies(tracker_lk_sim_test ${dep})
     endif()
   endforeach()
 endif()

@@ -126,48 +126,6 @@ TEST(TapVid, ScoresFollowTheDefinitions) {
   EXPECT_DOUBLE_EQ(s.average_jaccard, (0.0 / 3 + 0.0 / 3 + 0.5 + 0.5 + 0.5) / 5);
 }
 
-// The world's true tracks come from tracker.oracle, loaded as a module beside the sim driver.
-TEST(TrackerLk, TapVidScoresAgainstTrueTracksOnASimulatedHistory) {
-  Registry reg;
-  const auto errors = load_plugins({fs::path(BCSE_PLUGIN_DIR)}, reg);
-  const StageType* sim = reg.find("robot_driver.sim");
-  const StageType* oracle = reg.find("tracker.oracle");
-  if (!sim || !oracle) GTEST_SKIP() << "needs the robot_driver.sim and tracker.oracle modules";
-  bcse::testing::StageHarness driver(sim->spec, sim->factory(),
-                               {{"scene", std::string(BCSE_SCENES) + "/occluded/occluded_1.yaml"},
-                                {"history_speed", "3.0"}});
-  auto& d = dynamic_cast<RobotDriver&>(driver.stage());
-  const auto eps = d.episodes("", driver.context());
-  driver.reset(eps.at(0));
-  const Video video = driver.run("history").at("video").as<Video>();
-  ASSERT_GT(video.frames.size(), 20u);
-  const RgbdFrame& last = *video.frames.back();
-  bcse::testing::StageHarness truth(oracle->spec, oracle->factory());
-  truth.set_ground_truth(d.ground_truth());
-  tracker_lk::LkTracker lk_stage;
-  for (const std::int64_t qf : {std::int64_t(0), std::int64_t(video.frames.size() / 2)}) {
-    // 64 queries: a grid over the table's part of the image.
-    const PixelList q = grid(0.2 * last.color.width, 0.3 * last.color.height, 0.8 * last.color.width,
-                             0.9 * last.color.height, 8);
-    const PixelTracks lk = tracker_lk::track_lk(video, qf, q, {});
-    const PixelTracks gt = truth
-                               .run("track", {{"video", Value::make(video)},
-                                              {"query_frame", Value::make<std::int64_t>(qf)},
-                                              {"queries", Value::make(q)}})
-                               .at("tracks")
-                               .as<PixelTracks>();
-    const auto s = tapvid::score(lk, gt, qf, last.color.width, last.color.height);
-    std::cout << "tracker.lk vs true tracks, occluded_1, " << video.frames.size() << " frames, query frame " << qf
-              << ": position accuracy " << s.position_accuracy << ", occlusion accuracy " << s.occlusion_accuracy
-              << ", average Jaccard " << s.average_jaccard << " (" << s.visible << " of " << s.samples
-              << " samples visible)\n";
-    EXPECT_GT(s.visible, s.samples / 2);
-    EXPECT_GT(s.position_accuracy, 0.8);
-    EXPECT_GT(s.occlusion_accuracy, 0.8);
-    EXPECT_GT(s.average_jaccard, 0.6);
-  }
-}
-
 // 7-Scenes colour and depth are not registered: tracking uses colour alone.
 TEST(TrackerLkShared, ForwardBackwardErrorOverTenRealFramesIsUnderAPixel) {
   const fs::path dir = shared_dir() / "data" / "rgbd-7scenes-50";
