@@ -337,7 +337,9 @@ TEST(ReasonerOpenAi, RecordedAnswersDriveASimulatedEpisodeEndToEnd) {
   load_plugins({fs::path(BCSE_PLUGIN_DIR)}, reg);
   if (!reg.find("robot_driver.sim") || !reg.find("reasoner.openai") || !reg.find("metric.localization"))
     GTEST_SKIP() << "needs the sim driver, std, metric and reasoner.openai modules";
-  std::ifstream af(fs::path(BCSE_OPENAI_TESTDATA) / "visible_1_q1.json");
+  const fs::path answers_file = fs::path(BCSE_OPENAI_TESTDATA) / "visible_1_q1.json";
+  if (!fs::exists(answers_file)) GTEST_SKIP() << "the recorded answers " << answers_file << " are not recorded yet";
+  std::ifstream af(answers_file);
   const json answers = json::parse(af);
   FakeServer server([&](const json& r) { return std::pair{200, answers.at(op_of(r)).dump()}; });
   ::setenv("BCSE_TEST_OPENAI_KEY", kKey, 1);
