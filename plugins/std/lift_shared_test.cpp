@@ -67,7 +67,9 @@ TEST(StdLiftShared, PixelTo3DToPixelRoundTripsOnRealFrames) {
         ASSERT_TRUE(back.has_value());
         EXPECT_NEAR(back->x(), px.u, 1e-6);
         EXPECT_NEAR(back->y(), px.v, 1e-6);
-        if (!hole) EXPECT_NEAR(p_cam.z(), f.depth.at(u, v), 0.05);  // the median of a 5x5 window of a smooth surface
+        if (!hole) {
+          EXPECT_NEAR(p_cam.z(), f.depth.at(u, v), 0.05);  // the median of a 5x5 window of a smooth surface
+        }
         holes += hole;
         ++checked;
       }
