@@ -233,7 +233,7 @@ TEST(ReasonerOpenAi, AMalformedAnswerIsRetriedOnceQuotingTheErrorThenFailsClearl
   EXPECT_TRUE(pt.at("visible").as<bool>());
   const auto reqs = once.requests();
   ASSERT_EQ(reqs.size(), 2u);
-  EXPECT_NE(all_text(reqs[1]).find("That answer cannot be used: the answer is not valid JSON"), std::string::npos);
+  EXPECT_NE(all_text(reqs[1]).find("That answer cannot be used: the answer holds no JSON object"), std::string::npos);
 
   FakeServer never([](const json&) { return std::pair{200, std::string(R"({"visible": "yes"})")}; });
   auto h2 = reasoner(never.endpoint());

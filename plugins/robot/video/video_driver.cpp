@@ -92,14 +92,16 @@ std::vector<EpisodeSpec> VideoRobotDriver::episodes(const std::string& scene, Co
 }
 
 void VideoRobotDriver::reset(const EpisodeSpec& episode, Context&) {
-  if (!video_ || loaded_ != episode.scene) {
-    video_ = std::make_shared<const Video>(read_video(episode.scene, fps_, max_side_));
-    loaded_ = episode.scene;
+  const std::string path = episode.scene.empty() ? path_ : episode.scene;
+  if (path.empty()) return;  // no video yet: history() says so
+  if (!video_ || loaded_ != path) {
+    video_ = std::make_shared<const Video>(read_video(path, fps_, max_side_));
+    loaded_ = path;
   }
 }
 
 Video VideoRobotDriver::history(Context&) {
-  if (!video_) throw std::logic_error("robot_driver.video: history() before reset()");
+  if (!video_) throw std::runtime_error("robot_driver.video: no video (set the 'video' param or a scene)");
   return *video_;
 }
 
