@@ -9,18 +9,24 @@
 # reasoning's track recovery lands. The oracle reasoner and the metrics read
 # ground truth too; the run record marks all of them.
 #
-# The view budget is the loop's budget: --set view_search.budget=N. Each
-# iteration executes at most one view; views are counted after the initial
-# observation.
+# The view budget is the pipeline param view_budget (--set view_budget=N, at
+# most the loop's budget of 16). Views are counted after the initial
+# observation: every executed camera move is one. The driver plans every move
+# against the map (unknown space blocks the gripper inside the workspace).
 bcse: 1
 name: beyondcse
 description: Event-conditioned active perception (belief, feasible views, transmittance-aware scoring, Bayesian update) after video reasoning.
+params:
+  view_budget: 8
 stages:
   robot:
     plugin: robot_driver.sim
   reasoner:
     plugin: reasoner.oracle
     params: {miss_rate: 0.0, pixel_noise: 1.0}
+  expand:
+    plugin: video.expand_box            # Point's expanded crop
+    params: {factor: 2.0}
   lift:
     plugin: std.lift
   localization:
@@ -58,7 +64,11 @@ stages:
   not_found:
     plugin: std.text
     params: {text: "target not found within the view budget"}
+  not_moved:
+    plugin: std.text
+    params: {text: "the arm could not take the best view"}
 program:
+  - set: {views: 0, collision: false, localized: false}
   - call: robot.history                 # video, initial
   - call: reasoner.record               # events
   - call: reasoner.select               # target, cue
@@ -67,45 +77,51 @@ program:
     out: {box: initial_box}
   - call: reasoner.point                # Point in the crop first ...
     in: {frame: initial, box: initial_box}
+  - if: not visible and found
+    then:
+      - call: expand.expand             # ... then in an expanded crop ...
+        in: {box: initial_box, frame: initial}
+      - call: reasoner.point
+        in: {frame: initial, box: expanded}
   - if: not visible                     # ... then in the full image
     then:
       - call: reasoner.point
         in: {frame: initial}
+  - call: mapping.create                # map M_0 from the initial view
+    in: {frame: initial}
   - if: visible
     then:
       - call: lift.lift                 # point (p*), valid
         in: {frame: initial}
-      - call: localization.check        # inside, distance
+      - call: localization.check        # localized (p* in the box), distance
+        out: {inside: localized}
       - if: valid
         then:
           - call: grasps.propose
-          - call: robot.grasp           # lifted, reason
+          - call: robot.grasp           # lifted, reason, collision
           - call: grasp_metric.check    # success, grasped
         else:
-          - call: no.get
-            out: {value: success}
+          - set: {success: false}
           - call: no_point.get
             out: {value: reason}
     else:
-      - call: mapping.create            # map M_0
-        in: {frame: initial}
       - call: event_track.track         # track P, valid
       - call: belief.init               # belief b_0
         in: {track: track}
       - call: true_box.get              # evaluation only: drawn into eval_*.png
         out: {box: true_box}
+      - set: {success: false, stop: false}
+      - call: not_found.get
+        out: {value: reason}
       - loop: view_search
-        budget: 8
-        until: stop
+        budget: 16
+        until: stop or collision or views >= view_budget
         do:
           - call: views.generate        # views, none
             in: {belief: belief}
           - if: none
             then:
-              - call: yes.get
-                out: {value: stop}
-              - call: no.get
-                out: {value: success}
+              - set: {stop: true}
               - call: no_view.get
                 out: {value: reason}
             else:
@@ -113,15 +129,16 @@ program:
                 in: {views: views, belief: belief, frame: initial}
               - call: picture.draw      # eval picture: b_t, scored views, chosen view, true box
                 in: {views: ranked, best: best, box: true_box}
-              - call: robot.move_camera # moved, reason
-                in: {view: best}
+              - call: robot.move_camera # moved, reason, collision
+                in: {view: best, map: map}
+                out: {reason: move_reason}
               - if: not moved
                 then:
-                  - call: yes.get
-                    out: {value: stop}
-                  - call: no.get
-                    out: {value: success}
+                  - set: {stop: true}
+                  - call: not_moved.get
+                    out: {value: reason}
                 else:
+                  - set: {views: views + 1}
                   - call: robot.observe         # frame
                   - call: mapping.integrate     # keyframe
                     in: {frame: frame}
@@ -129,33 +146,24 @@ program:
                     in: {frame: frame}
                   - if: visible
                     then:
-                      - call: yes.get
-                        out: {value: stop}
+                      - set: {stop: true}
                       - call: lift.lift         # point (p*), valid
                         in: {frame: frame}
                       - call: localization.check
+                        out: {inside: localized}
                       - if: valid
                         then:
                           - call: grasps.propose
                           - call: robot.grasp
                           - call: grasp_metric.check
                         else:
-                          - call: no.get
-                            out: {value: success}
                           - call: no_point.get
                             out: {value: reason}
                     else:
-                      - call: yes.get
-                        out: {value: missed}
+                      - set: {missed: true}
                       - call: belief.update     # Eq. 6 in place
                         in: {frame: frame, missed: missed}
-                      - call: no.get
-                        out: {value: stop}
-                      - call: no.get
-                        out: {value: success}
-                      - call: not_found.get
-                        out: {value: reason}
 result:
   success: success
   cause: reason
-  record: [target, cue, visible, success, reason]
+  record: [target, cue, visible, views, localized, collision, success, reason]
