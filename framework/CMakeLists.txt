@@ -14,6 +14,7 @@ add_library(bcse_core SHARED
   src/pipeline_yaml.cpp
   src/scheduler.cpp
   src/run_record.cpp
+  src/episode_log.cpp
   src/value_json.cpp
   src/harness.cpp
 )

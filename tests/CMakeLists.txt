@@ -31,3 +31,19 @@ add_test(NAME sdk.OutOfTreePluginBuildsLoadsAndRuns
           -DWORK_DIR=${CMAKE_BINARY_DIR}/sdk-test -DGENERATOR=${CMAKE_GENERATOR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree.cmake)
 set_tests_properties(sdk.OutOfTreePluginBuildsLoadsAndRuns PROPERTIES LABELS "slow;sdk" TIMEOUT 600)
+
+# bcse bench end to end on fixture pipelines (fast: seconds).
+add_executable(bench_tests bench_test.cpp)
+target_link_libraries(bench_tests PRIVATE GTest::gtest GTest::gtest_main)
+add_dependencies(bench_tests fixture_bench_hazards)
+if(TARGET bcse)
+  add_dependencies(bench_tests bcse)
+endif()
+if(TARGET bcse_std)
+  add_dependencies(bench_tests bcse_std)
+endif()
+target_compile_definitions(bench_tests PRIVATE
+  BCSE_FIXTURE_DIR="${BCSE_FIXTURE_DIR}"
+  BCSE_BENCH_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bench"
+  BCSE_BIN="${CMAKE_BINARY_DIR}/bin/bcse")
+gtest_discover_tests(bench_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

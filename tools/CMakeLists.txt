@@ -1,6 +1,7 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 add_executable(bcse
   bcse/main.cpp
@@ -8,8 +9,12 @@ add_executable(bcse
   bcse/cmd_plugins.cpp
   bcse/cmd_validate.cpp
   bcse/cmd_run.cpp
+  bcse/cmd_bench.cpp
+  bcse/bench/experiment.cpp
+  bcse/bench/runner.cpp
+  bcse/bench/report.cpp
 )
-target_link_libraries(bcse PRIVATE bcse_core CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(bcse PRIVATE bcse_core CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog yaml-cpp)
 if(TARGET bcse_world)
   target_sources(bcse PRIVATE bcse/cmd_scene.cpp)
   target_link_libraries(bcse PRIVATE bcse_world)
@@ -20,3 +25,4 @@ target_compile_definitions(bcse PRIVATE BCSE_VERSION="${PROJECT_VERSION}"
 set_target_properties(bcse PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS bcse RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/pipelines DESTINATION ${CMAKE_INSTALL_DATADIR}/bcse)
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/bcse/bench/bench_plots.py DESTINATION ${CMAKE_INSTALL_DATADIR}/bcse)

@@ -15,6 +15,8 @@ PKGS=(
   libembree-dev libtbb-dev libbullet-dev liburdfdom-dev liborocos-kdl-dev libassimp-dev
   # MLLM client
   libcpp-httplib-dev
+  # bcse bench: plots, and the test that renders its index.html
+  python3-matplotlib chromium
 )
 # clang only for the fuzz target; optional elsewhere but installed in CI so the fuzzer runs
 if [[ "${BCSE_WITH_CLANG:-1}" == 1 ]]; then PKGS+=(clang libclang-rt-14-dev); fi

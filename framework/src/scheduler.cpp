@@ -1,5 +1,6 @@
 #include "bcse/framework/scheduler.hpp"
 
+#include "bcse/framework/episode_log.hpp"
 #include "bcse/ground_truth.hpp"
 #include "bcse/roles/robot_driver.hpp"
 #include "run_record.hpp"
@@ -34,7 +35,7 @@ class StageContext : public Context {
  public:
   StageContext(std::string name, std::uint64_t run_seed) : name_(std::move(name)), run_seed_(run_seed) {}
   const std::string& instance_name() const override { return name_; }
-  std::uint64_t seed() const override { return splitmix(fnv1a(name_, run_seed_ ^ splitmix(episode_index_ + 1))); }
+  std::uint64_t seed() const override { return splitmix(fnv1a(name_, run_seed_ ^ splitmix(episode_seed_ + 1))); }
   void log(LogLevel level, std::string_view msg) const override {
     auto lv = level == LogLevel::Debug  ? spdlog::level::debug
               : level == LogLevel::Info ? spdlog::level::info
@@ -50,8 +51,9 @@ class StageContext : public Context {
   }
   RobotDriver* robot() override { return driver_; }
 
-  void begin(int episode_index, fs::path out, std::set<std::string>* readers) {
-    episode_index_ = static_cast<std::uint64_t>(episode_index);
+  // Stage seeds follow the episode's seed, not its position in the run.
+  void begin(std::uint64_t episode_seed, fs::path out, std::set<std::string>* readers) {
+    episode_seed_ = episode_seed;
     out_dir_ = std::move(out);
     gt_readers_ = readers;
   }
@@ -60,7 +62,7 @@ class StageContext : public Context {
  private:
   std::string name_;
   std::uint64_t run_seed_;
-  std::uint64_t episode_index_ = 0;
+  std::uint64_t episode_seed_ = 0;
   fs::path out_dir_;
   std::set<std::string>* gt_readers_ = nullptr;
   RobotDriver* driver_ = nullptr;
@@ -213,6 +215,7 @@ RunSummary run_pipeline(const Pipeline& p, const Registry& registry, const RunOp
     if (!opt.scene.empty()) throw SetupError("--scene given, but the pipeline has no robot driver stage to load it");
     episodes.push_back(EpisodeSpec{});
   }
+  if (opt.select) std::erase_if(episodes, [&](const EpisodeSpec& e) { return !opt.select(e); });
   if (opt.max_episodes > 0 && static_cast<int>(episodes.size()) > opt.max_episodes) episodes.resize(opt.max_episodes);
 
   RunSummary summary;
@@ -226,8 +229,8 @@ RunSummary run_pipeline(const Pipeline& p, const Registry& registry, const RunOp
     auto t0 = Clock::now();
     Interpreter interp(inst, r);
     try {
-      for (auto& [n, i] : inst) i.ctx->begin(static_cast<int>(k), ep_dir, &readers);
-      r.spec.seed = splitmix(opt.seed ^ splitmix(k + 1));
+      r.spec.seed = episode_seed(opt.seed, fs::path(r.spec.scene).filename().string(), r.spec.query, opt.trial);
+      for (auto& [n, i] : inst) i.ctx->begin(r.spec.seed, ep_dir, &readers);
       for (auto& [n, i] : inst) {
         try {
           i.stage->reset(r.spec, *i.ctx);

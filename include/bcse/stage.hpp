@@ -98,7 +98,8 @@ class BCSE_API Context {
   virtual ~Context();
   virtual const std::string& instance_name() const = 0;
   /// Seed for this stage in this episode: derived from the run seed, the
-  /// instance name and the episode index, so runs are reproducible.
+  /// instance name and the episode's seed (scene, query, trial), so runs are
+  /// reproducible and an episode meets the same draws wherever it runs.
   virtual std::uint64_t seed() const = 0;
   virtual void log(LogLevel level, std::string_view message) const = 0;
   /// The folder where this episode's artefacts go.

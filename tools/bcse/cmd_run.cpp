@@ -2,7 +2,10 @@
 #include "commands.hpp"
 #include "common.hpp"
 
+#include "bcse/framework/episode_log.hpp"
 #include "bcse/framework/scheduler.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <iostream>
 
@@ -17,7 +20,9 @@ const char* status_word(EpisodeResult::Status s) {
 Command add_run_command(CLI::App& app, PluginOptions& plugins) {
   auto* sub = app.add_subcommand("run", "Run a pipeline on every episode of a scene; write run records");
   struct Opts {
-    std::string pipeline, scene, out;
+    std::string pipeline, scene, out, query;
+    int trial = 0;
+    bool list = false;
     std::uint64_t seed = 0;
     int episodes = 0;
     std::vector<std::string> sets;
@@ -32,6 +37,11 @@ Command add_run_command(CLI::App& app, PluginOptions& plugins) {
   sub->add_option("--episodes", o->episodes, "run at most this many episodes")->check(CLI::NonNegativeNumber);
   sub->add_option("--set", o->sets, "override stage.param=value or loop.budget=N (repeatable)");
   sub->add_flag("--json", o->json, "print results.json on stdout");
+  sub->add_option("--query", o->query, "run only the episodes of this query id");
+  sub->add_option("--trial", o->trial, "trial number, part of each episode's seed (bcse bench sets it)")
+      ->check(CLI::NonNegativeNumber);
+  // For bcse bench: print the episodes (scene, query, instruction) as JSON lines; run nothing.
+  sub->add_flag("--list-episodes", o->list)->group("");
   return {sub, [&plugins, o]() {
             std::vector<Override> overrides;
             if (!parse_overrides(o->sets, overrides)) return int(kInputError);
@@ -51,11 +61,39 @@ Command add_run_command(CLI::App& app, PluginOptions& plugins) {
             ro.seed = o->seed;
             ro.scene = o->scene;
             ro.max_episodes = o->episodes;
+            ro.trial = o->trial;
+            std::vector<EpisodeSpec> listed;
+            if (o->list) {
+              ro.select = [&listed](const EpisodeSpec& e) {
+                listed.push_back(e);
+                return false;
+              };
+              try {
+                run_pipeline(p, reg, ro);
+              } catch (const SetupError& e) {
+                std::cerr << "error: " << e.what() << "\n";
+                return int(kInputError);
+              }
+              for (const auto& e : listed)
+                std::cout << nlohmann::json{{"scene", e.scene}, {"query", e.query}, {"instruction", e.instruction}}.dump()
+                          << "\n";
+              return int(kOk);
+            }
+            if (!o->query.empty()) ro.select = [q = o->query](const EpisodeSpec& e) { return e.query == q; };
             ro.out_dir = o->out.empty() ? std::filesystem::path("runs") / (p.name.empty() ? file.stem().string() : p.name)
                                         : std::filesystem::path(o->out);
             RunSummary s;
+            // The folder describes this run only: earlier lines go.
+            std::filesystem::create_directories(ro.out_dir);
+            std::filesystem::remove(ro.out_dir / "episodes.jsonl");
+            std::filesystem::remove(ro.out_dir / "timings.jsonl");
             try {
-              s = run_pipeline(p, reg, ro, [](const EpisodeResult& r) {
+              // One line per finished episode, as bcse bench writes them.
+              s = run_pipeline(p, reg, ro, [&](const EpisodeResult& r) {
+                const EpisodeLine line = episode_line(p, r, ro.trial);
+                append_line(ro.out_dir / "episodes.jsonl", to_jsonl(line));
+                append_line(ro.out_dir / "timings.jsonl",
+                            timing_line(line.key, r, ro.out_dir / ("episode-" + std::to_string(r.spec.index))));
                 std::cerr << "episode " << r.spec.index << " " << (r.spec.query.empty() ? "" : r.spec.query + " ")
                           << status_word(r.status) << (r.cause.empty() ? "" : ": " + r.cause) << "\n";
               });

@@ -2,12 +2,14 @@
 #include "commands.hpp"
 #include "common.hpp"
 
+#include "bench/experiment.hpp"
+
 #include <iostream>
 
 namespace bcse::cli {
 
 Command add_validate_command(CLI::App& app, PluginOptions& plugins) {
-  auto* sub = app.add_subcommand("validate", "Check pipeline files; report every error with file:line:column");
+  auto* sub = app.add_subcommand("validate", "Check pipeline and experiment files; report every error with file:line:column");
   struct Opts {
     std::vector<std::string> files;
     std::vector<std::string> sets;
@@ -25,6 +27,11 @@ Command add_validate_command(CLI::App& app, PluginOptions& plugins) {
             bool all_ok = plugins_ok;
             for (const auto& f : o->files) {
               try {
+                if (bench::is_experiment_file(f)) {  // an experiment: its own keys, then every pipeline it names
+                  bench::load_experiment_pipelines(bench::parse_experiment(f), reg);
+                  std::cerr << f << ": ok\n";
+                  continue;
+                }
                 Pipeline p = parse_pipeline(f, overrides);
                 if (!p.plugin_path.empty() && !load_all(reg, {}, p.plugin_path)) all_ok = false;
                 validate_pipeline(p, reg);

@@ -15,6 +15,7 @@ struct Command {
 Command add_plugins_command(CLI::App& app, PluginOptions& plugins);
 Command add_validate_command(CLI::App& app, PluginOptions& plugins);
 Command add_run_command(CLI::App& app, PluginOptions& plugins);
+Command add_bench_command(CLI::App& app, PluginOptions& plugins);
 #ifdef BCSE_HAVE_WORLD
 Command add_scene_command(CLI::App& app);
 #endif

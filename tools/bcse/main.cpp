@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   app.add_option("--plugin-path", plugins.dirs, "extra folder of plugins (repeatable)");
 
   std::vector<Command> commands = {add_plugins_command(app, plugins), add_validate_command(app, plugins),
-                                   add_run_command(app, plugins)};
+                                   add_run_command(app, plugins), add_bench_command(app, plugins)};
 #ifdef BCSE_HAVE_WORLD
   commands.push_back(add_scene_command(app));
 #endif

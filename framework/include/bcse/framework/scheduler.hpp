@@ -17,6 +17,9 @@ struct RunOptions {
   std::string scene{};              ///< handed to the driver; empty = its default
   std::filesystem::path out_dir{};  ///< run records go here; empty = none written
   int max_episodes = 0;             ///< 0 = all
+  int trial = 0;                    ///< trial number, part of every episode's seed (episode_seed)
+  /// Keeps only the episodes it accepts (applied before max_episodes); unset = all.
+  std::function<bool(const EpisodeSpec&)> select{};
 };
 
 struct StepRecord {
