@@ -272,7 +272,9 @@ std::string write_report(const Plan& plan, const fs::path& dir, const ReportOpti
   std::vector<std::string> plots;
   for (const char* f : {"plot_views.png", "plot_success.png", "plot_stages.png"}) fs::remove(dir / f);
   if (!opt.plot_script.empty()) {
-    const std::string cmd = "python3 '" + opt.plot_script + "' '" + dir.string() + "' >'" +
+    // Debian's interpreter, where python3-matplotlib is (a PATH python3 may be another one).
+    const std::string py = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    const std::string cmd = py + " '" + opt.plot_script + "' '" + dir.string() + "' >'" +
                             (dir / "plots.log").string() + "' 2>&1";
     if (std::system(cmd.c_str()) != 0)
       std::cerr << "warning: plots not drawn (python3 with matplotlib needed): see " << (dir / "plots.log").string() << "\n";
