@@ -19,6 +19,8 @@ PKGS=(
   libcpp-httplib-dev libssl-dev
   # images and point tracking (inside the plugins that need them)
   libopencv-dev
+  # bcse bench: plots, and the test that renders its index.html
+  python3-matplotlib chromium
 )
 # clang only for the fuzz target; optional elsewhere but installed in CI so the fuzzer runs
 if [[ "${BCSE_WITH_CLANG:-1}" == 1 ]]; then PKGS+=(clang libclang-rt-14-dev); fi
