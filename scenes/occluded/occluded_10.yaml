@@ -2,20 +2,20 @@
 name: occluded_10
 seed: 10
 fps: 15
-table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
-camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
+table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}
+camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0, 0]}
 occluders:
-  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.22], position: [0.61, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
-  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.22], position: [0.64, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_left, type: wall, size: [0.02, 0.16, 0.22], position: [0.31, 0.12], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
+  - {name: wall_right, type: wall, size: [0.02, 0.16, 0.22], position: [0.32, -0.12], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
 objects:
-  - {name: pink_mug, type: mug, radius: 0.041, height: 0.092, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: dots, scale: 0.015}, position: [0.408623, 0.0784683], yaw: -121}
-  - {name: red_mug, type: mug, radius: 0.042, height: 0.09, thickness: 0.006, mass: 0.25, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: dots, scale: 0.015}, position: [0.31032, -0.161964], yaw: 85}
-  - {name: blue_cup, type: cup, radius: 0.043, height: 0.1, thickness: 0.006, mass: 0.25, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: stripes, scale: 0.015}, position: [0.455234, -0.0856105], yaw: 95}
-  - {name: green_cup, type: cup, radius: 0.042, height: 0.098, thickness: 0.006, mass: 0.25, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: stripes, scale: 0.015}, position: [0.491841, 0.207564], yaw: 143}
+  - {name: white_mug, type: mug, radius: 0.044, height: 0.082, thickness: 0.006, mass: 0.25, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: dots, scale: 0.015}, position: [0.156963, -0.225841], yaw: -71}
+  - {name: pink_mug, type: mug, radius: 0.04, height: 0.085, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: dots, scale: 0.015}, position: [0.177526, -0.037985], yaw: 126}
+  - {name: red_cup, type: cup, radius: 0.043, height: 0.09, thickness: 0.006, mass: 0.25, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: stripes, scale: 0.015}, position: [0.165723, 0.305345], yaw: 30}
+  - {name: blue_cup, type: cup, radius: 0.038, height: 0.092, thickness: 0.006, mass: 0.25, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: stripes, scale: 0.015}, position: [0.269354, -0.29697], yaw: -109}
 events:
-  - {action: pick_and_place, object: pink_mug, to: [0.72, -0.157]}
-  - {action: pick_and_place, object: red_mug, to: [0.512, -0.21]}
-  - {action: pick_and_place, object: green_cup, to: [0.68, 0.155]}
+  - {action: pick_and_place, object: pink_mug, to: [0.415, 0.129]}
+  - {action: pick_and_place, object: white_mug, to: [0.155, 0.132]}
+  - {action: pick_and_place, object: blue_cup, to: [0.425, -0.117]}
 queries:
   - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: pink_mug.handle, expect: hidden}
-  - {id: q2, instruction: "pick up the cup that was moved last", target: green_cup, expect: hidden}
+  - {id: q2, instruction: "pick up the cup that was moved last", target: blue_cup, expect: hidden}

@@ -2,20 +2,20 @@
 name: occluded_4
 seed: 4
 fps: 15
-table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
-camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
+table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}
+camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0, 0]}
 occluders:
-  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.19], position: [0.65, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
-  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.19], position: [0.68, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_left, type: wall, size: [0.02, 0.16, 0.19], position: [0.32, 0.12], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
+  - {name: wall_right, type: wall, size: [0.02, 0.16, 0.19], position: [0.33, -0.12], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
 objects:
-  - {name: white_mug, type: mug, radius: 0.043, height: 0.087, thickness: 0.006, mass: 0.25, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: dots, scale: 0.015}, position: [0.48711, -0.127461], yaw: -155}
-  - {name: pink_mug, type: mug, radius: 0.038, height: 0.096, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: dots, scale: 0.015}, position: [0.325053, -0.168223], yaw: 87}
-  - {name: red_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: noise, scale: 0.01}, position: [0.382289, 0.142343], yaw: -25}
-  - {name: blue_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: noise, scale: 0.01}, position: [0.391023, 0.0396265], yaw: -7}
+  - {name: red_mug, type: mug, radius: 0.041, height: 0.092, thickness: 0.006, mass: 0.25, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: dots, scale: 0.015}, position: [0.16957, -0.0555645], yaw: 132}
+  - {name: blue_mug, type: mug, radius: 0.037, height: 0.084, thickness: 0.006, mass: 0.25, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: dots, scale: 0.015}, position: [0.156577, 0.141141], yaw: -96}
+  - {name: green_ball, type: sphere, radius: 0.024, mass: 0.1, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: checker, scale: 0.012}, position: [0.216451, -0.27657], yaw: 174}
+  - {name: yellow_ball, type: sphere, radius: 0.027, mass: 0.1, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: checker, scale: 0.012}, position: [0.159767, -0.183764], yaw: 50}
 events:
-  - {action: pick_and_place, object: pink_mug, to: [0.76, -0.138]}
-  - {action: pick_and_place, object: white_mug, to: [0.521, 0.179]}
-  - {action: pick_and_place, object: blue_pear, to: [0.72, 0.148]}
+  - {action: pick_and_place, object: blue_mug, to: [0.435, -0.118]}
+  - {action: pick_and_place, object: red_mug, to: [0.224, 0.287]}
+  - {action: pick_and_place, object: green_ball, to: [0.425, 0.123]}
 queries:
-  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: pink_mug.handle, expect: hidden}
-  - {id: q2, instruction: "pick up the pear that was moved last", target: blue_pear, expect: hidden}
+  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: blue_mug.handle, expect: hidden}
+  - {id: q2, instruction: "pick up the ball that was moved last", target: green_ball, expect: hidden}

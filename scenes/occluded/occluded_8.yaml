@@ -2,20 +2,20 @@
 name: occluded_8
 seed: 8
 fps: 15
-table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
-camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
+table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}
+camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0, 0]}
 occluders:
-  - {name: wall_left, type: wall, size: [0.02, 0.24, 0.2], position: [0.66, 0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
-  - {name: wall_right, type: wall, size: [0.02, 0.24, 0.2], position: [0.69, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_left, type: wall, size: [0.02, 0.16, 0.2], position: [0.32, 0.12], material: {color: [70, 140, 130], color2: [40, 95, 90], texture: checker, scale: 0.02}}
+  - {name: wall_right, type: wall, size: [0.02, 0.16, 0.2], position: [0.33, -0.12], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
 objects:
-  - {name: pink_mug, type: mug, radius: 0.039, height: 0.081, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: dots, scale: 0.015}, position: [0.346773, 0.0467217], yaw: 66}
-  - {name: red_mug, type: mug, radius: 0.04, height: 0.096, thickness: 0.006, mass: 0.25, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: dots, scale: 0.015}, position: [0.400846, -0.115241], yaw: 124}
-  - {name: blue_block, type: box, size: [0.05, 0.05, 0.05], mass: 0.12, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: checker, scale: 0.015}, position: [0.317169, 0.216957], yaw: 153}
-  - {name: green_block, type: box, size: [0.047, 0.047, 0.047], mass: 0.12, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: checker, scale: 0.015}, position: [0.472165, 0.176626], yaw: -62}
+  - {name: orange_mug, type: mug, radius: 0.041, height: 0.081, thickness: 0.006, mass: 0.25, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: dots, scale: 0.015}, position: [0.163662, 0.180742], yaw: 15}
+  - {name: purple_mug, type: mug, radius: 0.037, height: 0.093, thickness: 0.006, mass: 0.25, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: dots, scale: 0.015}, position: [0.160261, -0.126239], yaw: 93}
+  - {name: white_can, type: cylinder, radius: 0.03, height: 0.11, mass: 0.2, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: stripes, scale: 0.02}, position: [0.253742, 0.276847], yaw: -52}
+  - {name: pink_can, type: cylinder, radius: 0.03, height: 0.103, mass: 0.2, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: stripes, scale: 0.02}, position: [0.244786, 0.0163362], yaw: -17}
 events:
-  - {action: pick_and_place, object: red_mug, to: [0.74, 0.136]}
-  - {action: pick_and_place, object: pink_mug, to: [0.53, -0.021]}
-  - {action: pick_and_place, object: blue_block, to: [0.76, -0.122]}
+  - {action: pick_and_place, object: orange_mug, to: [0.425, 0.111]}
+  - {action: pick_and_place, object: purple_mug, to: [0.202, -0.281]}
+  - {action: pick_and_place, object: pink_can, to: [0.435, -0.113]}
 queries:
-  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: red_mug.handle, expect: hidden}
-  - {id: q2, instruction: "pick up the block that was moved last", target: blue_block, expect: hidden}
+  - {id: q1, instruction: "pick up the handle of the mug that was moved first", target: orange_mug.handle, expect: hidden}
+  - {id: q2, instruction: "pick up the can that was moved last", target: pink_can, expect: hidden}
