@@ -43,11 +43,6 @@ TEST_P(ShippedSceneReach, EveryQueryIsSolvableByTheArm) {
     // grasp, and this arm's side grasps need the grasp 8 cm or more above the table (link6).
     GTEST_SKIP() << "heavy_occlusion is not yet solvable by the arm (issue 7, part 1, open)";
   }
-  // Still the old layout (targets at x 0.62-0.76 m, camera out of reach): the generator gave up on
-  // these seeds in 40 attempts before the deadline; regenerate with `bcse scene generate`.
-  for (const char* old : {"occluded_3", "occluded_4", "occluded_5", "occluded_7", "occluded_8", "occluded_9",
-                          "occluded_10"})
-    if (path.stem() == old) GTEST_SKIP() << GetParam() << " is not regenerated yet (issue 7, part 1, open)";
   reach::ReachOptions o;
   o.heavy = heavy;
   o.hemisphere_views = heavy ? 100 : 0;
