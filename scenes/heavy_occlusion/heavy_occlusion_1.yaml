@@ -2,16 +2,20 @@
 name: heavy_occlusion_1
 seed: 1
 fps: 15
-table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
-camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
+table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}
+camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0, 0]}
 occluders:
-  - {name: shelf, type: shelf, size: [0.26, 0.24, 0.16], thickness: 0.012, levels: 1, back: true, yaw: 90, position: [0.62, 0.1], material: {color: [160, 120, 80], color2: [120, 85, 55], texture: wood, scale: 0.03}}
+  - {name: wall_left, type: wall, size: [0.02, 0.16, 0.22], position: [0.3, 0.12], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: wall_right, type: wall, size: [0.02, 0.16, 0.22], position: [0.31, -0.12], material: {color: [70, 140, 130], color2: [40, 95, 90], texture: checker, scale: 0.02}}
+  - {name: board, type: box, size: [0.17, 0.02, 0.2], position: [0.395, -0.23], material: {color: [70, 140, 130], color2: [40, 95, 90], texture: checker, scale: 0.02}}
+  - {name: crate, type: box, size: [0.07, 0.1, 0.2], yaw: 1, position: [0.525, -0.14], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
+  - {name: basket, type: basket, size: [0.12, 0.1, 0.12], thickness: 0.006, position: [0.465, -0.31], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
 objects:
-  - {name: yellow_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: noise, scale: 0.01}, position: [0.358428, -0.0307844], yaw: 92}
-  - {name: orange_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: noise, scale: 0.01}, position: [0.469679, -0.0449683], yaw: -114}
-  - {name: purple_flower, type: flower, length: 0.179, radius: 0.024, mass: 0.05, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: dots, scale: 0.008}, position: [0.337647, 0.19061], yaw: -128}
+  - {name: blue_block, type: box, size: [0.056, 0.056, 0.056], mass: 0.12, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: checker, scale: 0.015}, position: [0.256485, 0.304982], yaw: 130}
+  - {name: green_block, type: box, size: [0.056, 0.056, 0.056], mass: 0.12, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: checker, scale: 0.015}, position: [0.214804, 0.117526], yaw: 26}
+  - {name: yellow_mug, type: mug, radius: 0.036, height: 0.092, thickness: 0.006, mass: 0.25, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: dots, scale: 0.015}, position: [0.18874, -0.315197], yaw: 152}
 events:
-  - {action: pick_and_place, object: orange_pear, to: [0.62, 0.1]}
-  - {action: pick_and_place, object: purple_flower, to: [0.389, -0.22]}
+  - {action: pick_and_place, object: green_block, to: [0.415, -0.12]}
+  - {action: pick_and_place, object: yellow_mug, to: [0.154, -0.051]}
 queries:
-  - {id: q1, instruction: "pick up the pear that was moved first", target: orange_pear, expect: hidden}
+  - {id: q1, instruction: "pick up the block that was moved first", target: green_block, expect: hidden}

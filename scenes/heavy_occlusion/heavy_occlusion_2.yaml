@@ -2,17 +2,20 @@
 name: heavy_occlusion_2
 seed: 2
 fps: 15
-table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
-camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
+table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}
+camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0, 0]}
 occluders:
-  - {name: shelf, type: shelf, size: [0.26, 0.24, 0.16], thickness: 0.012, levels: 1, back: false, yaw: 90, position: [0.62, -0.1], material: {color: [160, 120, 80], color2: [120, 85, 55], texture: wood, scale: 0.03}}
-  - {name: basket, type: basket, size: [0.14, 0.14, 0.06], thickness: 0.006, position: [0.620000, -0.100000], material: {color: [150, 110, 60], color2: [110, 75, 40], texture: checker, scale: 0.012}}
+  - {name: wall_left, type: wall, size: [0.02, 0.16, 0.2], position: [0.31, 0.12], material: {color: [70, 140, 130], color2: [40, 95, 90], texture: checker, scale: 0.02}}
+  - {name: wall_right, type: wall, size: [0.02, 0.16, 0.2], position: [0.32, -0.12], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
+  - {name: board, type: box, size: [0.17, 0.02, 0.18], position: [0.405, -0.23], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
+  - {name: crate, type: box, size: [0.07, 0.1, 0.2], yaw: -5, position: [0.535, -0.14], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
+  - {name: basket, type: basket, size: [0.12, 0.1, 0.12], thickness: 0.006, position: [0.475, -0.31], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
 objects:
-  - {name: purple_block, type: box, size: [0.057, 0.057, 0.057], mass: 0.12, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: checker, scale: 0.015}, position: [0.447024, 0.103356], yaw: -37}
-  - {name: white_block, type: box, size: [0.046, 0.046, 0.046], mass: 0.12, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: checker, scale: 0.015}, position: [0.440958, -0.209754], yaw: -113}
-  - {name: pink_mug, type: mug, radius: 0.039, height: 0.094, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: dots, scale: 0.015}, position: [0.385063, -0.0425723], yaw: 1}
+  - {name: red_block, type: box, size: [0.057, 0.057, 0.057], mass: 0.12, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: checker, scale: 0.015}, position: [0.176222, -0.142885], yaw: -166}
+  - {name: blue_block, type: box, size: [0.047, 0.047, 0.047], mass: 0.12, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: checker, scale: 0.015}, position: [0.198057, 0.101109], yaw: 124}
+  - {name: green_mug, type: mug, radius: 0.045, height: 0.083, thickness: 0.006, mass: 0.25, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: dots, scale: 0.015}, position: [0.166166, -0.284954], yaw: 112}
 events:
-  - {action: put_into, object: purple_block, other: basket}
-  - {action: pick_and_place, object: pink_mug, to: [0.323, 0.207]}
+  - {action: pick_and_place, object: red_block, to: [0.425, -0.12]}
+  - {action: pick_and_place, object: green_mug, to: [0.218, 0.31]}
 queries:
-  - {id: q1, instruction: "pick up the block that was put into the basket", target: purple_block, expect: hidden}
+  - {id: q1, instruction: "pick up the block that was moved first", target: red_block, expect: hidden}

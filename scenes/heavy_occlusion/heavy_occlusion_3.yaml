@@ -2,16 +2,20 @@
 name: heavy_occlusion_3
 seed: 3
 fps: 15
-table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
-camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
+table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}
+camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0, 0]}
 occluders:
-  - {name: shelf, type: shelf, size: [0.26, 0.24, 0.26], thickness: 0.012, levels: 2, back: false, yaw: 90, position: [0.62, -0.1], material: {color: [160, 120, 80], color2: [120, 85, 55], texture: wood, scale: 0.03}}
+  - {name: wall_left, type: wall, size: [0.02, 0.16, 0.22], position: [0.31, 0.12], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
+  - {name: wall_right, type: wall, size: [0.02, 0.16, 0.22], position: [0.32, -0.12], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
+  - {name: board, type: box, size: [0.17, 0.02, 0.2], position: [0.405, -0.23], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
+  - {name: crate, type: box, size: [0.07, 0.1, 0.2], yaw: -2, position: [0.535, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: basket, type: basket, size: [0.12, 0.1, 0.12], thickness: 0.006, position: [0.475, -0.31], material: {color: [70, 140, 130], color2: [40, 95, 90], texture: checker, scale: 0.02}}
 objects:
-  - {name: white_can, type: cylinder, radius: 0.03, height: 0.096, mass: 0.2, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: stripes, scale: 0.02}, position: [0.422696, -0.182407], yaw: 175}
-  - {name: pink_can, type: cylinder, radius: 0.03, height: 0.105, mass: 0.2, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: stripes, scale: 0.02}, position: [0.352185, 0.109122], yaw: 77}
-  - {name: red_mug, type: mug, radius: 0.038, height: 0.096, thickness: 0.006, mass: 0.25, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: dots, scale: 0.015}, position: [0.46576, 0.181903], yaw: 110}
+  - {name: orange_can, type: cylinder, radius: 0.03, height: 0.103, mass: 0.2, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: stripes, scale: 0.02}, position: [0.155818, -0.184244], yaw: 72}
+  - {name: purple_can, type: cylinder, radius: 0.03, height: 0.088, mass: 0.2, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: stripes, scale: 0.02}, position: [0.160062, 0.251666], yaw: 120}
+  - {name: white_mug, type: mug, radius: 0.045, height: 0.098, thickness: 0.006, mass: 0.25, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: dots, scale: 0.015}, position: [0.190612, 0.036903], yaw: 175}
 events:
-  - {action: pick_and_place, object: pink_can, to: [0.62, -0.1]}
-  - {action: pick_and_place, object: red_mug, to: [0.405, -0.038]}
+  - {action: pick_and_place, object: purple_can, to: [0.425, -0.12]}
+  - {action: pick_and_place, object: white_mug, to: [0.169, -0.315]}
 queries:
-  - {id: q1, instruction: "pick up the can that was moved first", target: pink_can, expect: hidden}
+  - {id: q1, instruction: "pick up the can that was moved first", target: purple_can, expect: hidden}

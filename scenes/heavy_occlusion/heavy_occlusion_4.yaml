@@ -2,16 +2,20 @@
 name: heavy_occlusion_4
 seed: 4
 fps: 15
-table: {size: [0.7, 1.0, 0.04], position: [0.55, 0.0]}
-camera: {position: [0.12, 0.0, 0.52], look_at: [0.56, 0.0, 0.0]}
+table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}
+camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0, 0]}
 occluders:
-  - {name: shelf, type: shelf, size: [0.26, 0.24, 0.16], thickness: 0.012, levels: 1, back: false, yaw: 90, position: [0.62, 0.1], material: {color: [160, 120, 80], color2: [120, 85, 55], texture: wood, scale: 0.03}}
+  - {name: wall_left, type: wall, size: [0.02, 0.16, 0.2], position: [0.31, 0.12], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
+  - {name: wall_right, type: wall, size: [0.02, 0.16, 0.2], position: [0.32, -0.12], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: board, type: box, size: [0.17, 0.02, 0.18], position: [0.405, -0.23], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: crate, type: box, size: [0.07, 0.1, 0.2], yaw: -4, position: [0.535, -0.14], material: {color: [70, 140, 130], color2: [40, 95, 90], texture: checker, scale: 0.02}}
+  - {name: basket, type: basket, size: [0.12, 0.1, 0.12], thickness: 0.006, position: [0.475, -0.31], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
 objects:
-  - {name: yellow_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: noise, scale: 0.01}, position: [0.351124, 0.0774077], yaw: -60}
-  - {name: orange_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: noise, scale: 0.01}, position: [0.365508, -0.157009], yaw: 87}
-  - {name: purple_mug, type: mug, radius: 0.038, height: 0.091, thickness: 0.006, mass: 0.25, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: dots, scale: 0.015}, position: [0.454964, -0.0491541], yaw: 69}
+  - {name: purple_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: noise, scale: 0.01}, position: [0.200251, 0.294192], yaw: 45}
+  - {name: white_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: noise, scale: 0.01}, position: [0.24117, -0.000707689], yaw: -44}
+  - {name: pink_mug, type: mug, radius: 0.044, height: 0.093, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: dots, scale: 0.015}, position: [0.17615, -0.205367], yaw: -96}
 events:
-  - {action: pick_and_place, object: orange_pear, to: [0.62, 0.1]}
-  - {action: pick_and_place, object: purple_mug, to: [0.37, 0.212]}
+  - {action: pick_and_place, object: white_pear, to: [0.425, -0.12]}
+  - {action: pick_and_place, object: pink_mug, to: [0.169, 0.129]}
 queries:
-  - {id: q1, instruction: "pick up the pear that was moved first", target: orange_pear, expect: hidden}
+  - {id: q1, instruction: "pick up the pear that was moved first", target: white_pear, expect: hidden}

@@ -331,44 +331,42 @@ class Builder {
   }
 
   void heavy() {
-    // The target is carried into a tall shelf (roof above: blind from above) that is closed
-    // towards the camera and open to one side only; a box and a basket crowd the opening's
-    // surroundings, so few views look in. The roof is high enough for a side grasp to lift.
-    const double side = r_.index(2) ? 1.0 : -1.0;  // the opening faces +y or -y
-    const double depth = 0.22, width = 0.2, height = 0.25;
-    Occ s;
-    s.name = "shelf";
-    s.x = std::round(r_.uniform(0.36, 0.39) * 100) / 100;
-    s.y = -side * 0.06;
-    s.radius = 0.005;
-    s.hx = 0.5 * width;
-    s.hy = 0.5 * depth;
-    std::ostringstream y;
-    // yaw 90: the shelf's back (+x) faces +y; yaw -90: it faces -y.
-    y << "type: shelf, size: [" << depth << ", " << width << ", " << height << "], thickness: 0.012, levels: 1"
-      << ", back: true, yaw: " << (side > 0 ? -90 : 90) << ", position: [" << s.x << ", " << s.y << "]"
-      << ", material: " << occluder_material(static_cast<int>(seed_));
-    s.yaml = y.str();
-    occs_.push_back(s);
-    const double open_y = s.y + side * 0.5 * depth;  // the open face
-    {  // a crate flanks the opening on the far side (the arm comes from the near side)
+    // No roof: a roof that hides the target from above also blocks the top-down grasp, and this
+    // arm's side grasps need the grasp 8 cm or more above the table (link6 meets the table).
+    // The target stands behind one of two walls across the view (the arm reaches in over the gap
+    // between them, as in occluded scenes), boxed in by a board on the outer side, a crate behind
+    // and a basket behind the board; few views look in.
+    const double h = std::round(r_.uniform(0.2, 0.22) * 100) / 100;
+    const double xw = std::round(r_.uniform(0.30, 0.32) * 100) / 100;
+    const double side = r_.index(2) ? 1.0 : -1.0;
+    const int m = static_cast<int>(seed_);
+    wall("wall_left", xw, 0.12, 0.16, h, m);
+    wall("wall_right", xw + 0.01, -0.12, 0.16, h, m + 1);
+    const double xt = xw + (side > 0 ? 0 : 0.01) + 0.105, yt = side * 0.12;
+    {  // the outer board, from the wall to just past the target
+      const double len = 0.17, bx = xt - 0.105 + 0.5 * len, by = yt + side * 0.11;
       std::ostringstream b;
-      const double bx = s.x + 0.5 * width, by = open_y + side * 0.05;
-      b << "type: box, size: [0.07, 0.08, 0.2], yaw: " << std::round(r_.uniform(-15, 15)) << ", position: [" << bx << ", "
-        << by << "], material: " << occluder_material(static_cast<int>(seed_) + 2);
-      occluder("crate", b.str(), bx, by, 0.05, 0.05);
+      b << "type: box, size: [" << len << ", 0.02, " << h - 0.02 << "], position: [" << bx << ", " << by
+        << "], material: " << occluder_material(m + 1);
+      occluder("board", b.str(), bx, by, 0.5 * len, 0.01);
     }
-    {  // a basket behind the shelf, clutter in the views from the far side
+    {  // a crate behind the target
       std::ostringstream b;
-      const double bx = s.x + 0.5 * width + 0.07, by = s.y - side * 0.03;
-      b << "type: basket, size: [0.1, 0.16, 0.12], thickness: 0.006, position: [" << bx << ", " << by
-        << "], material: " << occluder_material(static_cast<int>(seed_) + 3);
-      occluder("basket", b.str(), bx, by, 0.05, 0.08);
+      const double bx = xt + 0.11, by = yt + side * 0.02;
+      b << "type: box, size: [0.07, 0.1, 0.2], yaw: " << std::round(r_.uniform(-10, 10)) << ", position: [" << bx << ", "
+        << by << "], material: " << occluder_material(m + 2);
+      occluder("crate", b.str(), bx, by, 0.05, 0.06);
+    }
+    {  // a basket behind the board, clutter in the views from the outer side
+      std::ostringstream b;
+      const double bx = xt + 0.05, by = yt + side * 0.19;
+      b << "type: basket, size: [0.12, 0.1, 0.12], thickness: 0.006, position: [" << bx << ", " << by
+        << "], material: " << occluder_material(m + 3);
+      occluder("basket", b.str(), bx, by, 0.06, 0.05);
     }
     const std::vector<std::string> small{"ball", "can", "block", "pear"};
     const std::string k = small[r_.index(4)];
     int c = r_.index(8);
-    const double fy0 = side > 0 ? 0.0 : -0.32, fy1 = side > 0 ? 0.32 : 0.0;  // in front of the opening's side
     for (int i = 0; i < 2; ++i) {
       Obj o = make_object(r_, k, kColours[c++ % 8], 0);
       const auto p = spot(o.radius, 0.15, 0.27, -0.32, 0.32);
@@ -384,9 +382,9 @@ class Builder {
       objs_.push_back(o);
     }
     const Obj target = obj(k, r_.index(2));
-    move_event(target, {s.x, open_y - side * 0.09});  // deep inside: few views look in
+    move_event(target, {xt, yt});
     const Obj& other = objs_.back();
-    move_event(other, spot(other.radius, 0.15, 0.3, fy0, fy1));
+    move_event(other, spot(other.radius, 0.15, 0.27, -0.32, 0.32));
     query_about(0, false, false);
   }
 
@@ -479,14 +477,8 @@ std::filesystem::path generate_scene(std::uint64_t seed, SceneKind kind, const s
       if (!ok) break;
       const TargetTruth t = gt.target(q.id);
       if (!want && !seen_from_some_view(world, t)) ok = false, last_problem = q.id + " is seen from no view";
-      if (ok && kind == SceneKind::HeavyOcclusion) {
-        RenderOptions o;
-        o.color = false;
-        const Vec3 c0 = t.box.center;
-        const RenderResult top = world.render(look_at(Vec3(c0.x(), c0.y(), 1.0), c0, Vec3::UnitX()), o);
-        if ((t.part_id ? count_pixels(top.part, t.part_id) : count_pixels(top.instance, t.instance_id)) > 0)
-          ok = false, last_problem = q.id + " is seen from above";
-      }
+      // heavy_occlusion: hidden from the top view is not required (an open top keeps the target
+      // graspable top-down); `bcse scene check --reach --heavy` measures it.
       if (!ok) break;
     }
     if (!ok) continue;
