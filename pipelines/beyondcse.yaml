@@ -49,12 +49,6 @@ stages:
     plugin: viz.belief_topdown
   true_box:
     plugin: truth.target_box
-  yes:
-    plugin: std.flag
-    params: {value: true}
-  no:
-    plugin: std.flag
-    params: {value: false}
   no_point:
     plugin: std.text
     params: {text: "no valid depth at the pointed pixel"}
@@ -117,8 +111,9 @@ program:
         budget: 16
         until: stop or collision or views >= view_budget
         do:
-          - call: views.generate        # views, none
+          - call: views.generate        # candidates, none
             in: {belief: belief}
+            out: {views: candidates}
           - if: none
             then:
               - set: {stop: true}
@@ -126,7 +121,7 @@ program:
                 out: {value: reason}
             else:
               - call: scorer.score      # ranked, best
-                in: {views: views, belief: belief, frame: initial}
+                in: {views: candidates, belief: belief, frame: initial}
               - call: picture.draw      # eval picture: b_t, scored views, chosen view, true box
                 in: {views: ranked, best: best, box: true_box}
               - call: robot.move_camera # moved, reason, collision

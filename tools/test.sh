@@ -19,9 +19,11 @@ bash tools/build.sh build
 stamp "sanitizer build (build-asan/)"
 bash tools/build.sh build-asan -DBCSE_SANITIZE=ON -DBCSE_BUILD_BENCHMARKS=OFF
 stamp "sanitizer tests"
-# The SDK test installs and builds a plugin without sanitizers; it runs in the main build.
+# The SDK test installs and builds a plugin without sanitizers; the `slow` label
+# (whole simulated episodes and scene sweeps, minutes each under ASan) runs in
+# the main build below. Everything else runs under both sanitizers.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan -LE sdk --output-on-failure -j "$jobs" --no-tests=error
+  ctest --test-dir build-asan -LE 'sdk|slow' --output-on-failure -j "$jobs" --no-tests=error
 
 if command -v clang++ >/dev/null; then
   stamp "fuzz the pipeline loader for ${fuzz_seconds}s"

@@ -4,16 +4,21 @@
 # ranked by the rear-side information gain through the TSDF
 # (view_scorer.breyer_ig, which drops views gaining under 10 voxels: the search
 # stops when none is left). No belief, no event history. The same reasoner and
-# grasp stack as the method, the same view budget (view_search.budget).
+# grasp stack as the method, the same view budget (the view_budget param).
 bcse: 1
 name: breyer
 description: Breyer et al. 2022 next-best-view search given the true target box (target_sphere + breyer_ig), same grasp stack.
+params:
+  view_budget: 8
 stages:
   robot:
     plugin: robot_driver.sim
   reasoner:
     plugin: reasoner.oracle
     params: {miss_rate: 0.0, pixel_noise: 1.0}
+  expand:
+    plugin: video.expand_box            # Point's expanded crop
+    params: {factor: 2.0}
   lift:
     plugin: std.lift
   localization:
@@ -31,12 +36,6 @@ stages:
     params: {min_gain: 10}
   true_box:
     plugin: truth.target_box
-  yes:
-    plugin: std.flag
-    params: {value: true}
-  no:
-    plugin: std.flag
-    params: {value: false}
   no_point:
     plugin: std.text
     params: {text: "no valid depth at the pointed pixel"}
@@ -49,7 +48,12 @@ stages:
   low_gain:
     plugin: std.text
     params: {text: "no view gains 10 voxels or more"}
+  not_moved:
+    plugin: std.text
+    params: {text: "the arm could not take the best view"}
+
 program:
+  - set: {views: 0, collision: false, localized: false}
   - call: robot.history                 # video, initial
   - call: reasoner.record               # events
   - call: reasoner.select               # target, cue
@@ -58,65 +62,70 @@ program:
     out: {box: initial_box}
   - call: reasoner.point                # Point in the crop first ...
     in: {frame: initial, box: initial_box}
+  - if: not visible and found
+    then:
+      - call: expand.expand             # ... then in an expanded crop ...
+        in: {box: initial_box, frame: initial}
+      - call: reasoner.point
+        in: {frame: initial, box: expanded}
   - if: not visible                     # ... then in the full image
     then:
       - call: reasoner.point
         in: {frame: initial}
+  - call: mapping.create                # map M_0 from the initial view
+    in: {frame: initial}
   - if: visible
     then:
       - call: lift.lift                 # point (p*), valid
         in: {frame: initial}
-      - call: localization.check        # inside, distance
+      - call: localization.check        # localized (p* in the box), distance
+        out: {inside: localized}
       - if: valid
         then:
           - call: grasps.propose
-          - call: robot.grasp           # lifted, reason
+          - call: robot.grasp           # lifted, reason, collision
           - call: grasp_metric.check    # success, grasped
         else:
-          - call: no.get
-            out: {value: success}
+          - set: {success: false}
           - call: no_point.get
             out: {value: reason}
     else:
-      - call: mapping.create            # map M_0
-        in: {frame: initial}
-      - call: true_box.get              # the baseline is given the true box
+      - call: true_box.get              # the baseline is given the true box (ground-truth door)
         out: {box: true_box}
+      - set: {success: false, stop: false}
+      - call: not_found.get
+        out: {value: reason}
       - loop: view_search
-        budget: 8
-        until: stop
+        budget: 16
+        until: stop or collision or views >= view_budget
         do:
-          - call: views.generate        # views, none
+          - call: views.generate        # candidates, none
             in: {box: true_box}
+            out: {views: candidates}
           - if: none
             then:
-              - call: yes.get
-                out: {value: stop}
-              - call: no.get
-                out: {value: success}
+              - set: {stop: true}
               - call: no_view.get
                 out: {value: reason}
             else:
               - call: scorer.score      # ranked, best, none (no view gains 10 voxels)
-                in: {views: views, frame: initial, box: true_box}
+                in: {views: candidates, frame: initial, box: true_box}
               - if: none
                 then:
-                  - call: yes.get
-                    out: {value: stop}
-                  - call: no.get
-                    out: {value: success}
+                  - set: {stop: true}
                   - call: low_gain.get
                     out: {value: reason}
                 else:
-                  - call: robot.move_camera # moved, reason
-                    in: {view: best}
+                  - call: robot.move_camera # moved, reason, collision
+                    in: {view: best, map: map}
+                    out: {reason: move_reason}
                   - if: not moved
                     then:
-                      - call: yes.get
-                        out: {value: stop}
-                      - call: no.get
-                        out: {value: success}
+                      - set: {stop: true}
+                      - call: not_moved.get
+                        out: {value: reason}
                     else:
+                      - set: {views: views + 1}
                       - call: robot.observe         # frame
                       - call: mapping.integrate     # keyframe
                         in: {frame: frame}
@@ -124,29 +133,20 @@ program:
                         in: {frame: frame}
                       - if: visible
                         then:
-                          - call: yes.get
-                            out: {value: stop}
+                          - set: {stop: true}
                           - call: lift.lift         # point (p*), valid
                             in: {frame: frame}
                           - call: localization.check
+                            out: {inside: localized}
                           - if: valid
                             then:
                               - call: grasps.propose
                               - call: robot.grasp
                               - call: grasp_metric.check
                             else:
-                              - call: no.get
-                                out: {value: success}
                               - call: no_point.get
                                 out: {value: reason}
-                        else:
-                          - call: no.get
-                            out: {value: stop}
-                          - call: no.get
-                            out: {value: success}
-                          - call: not_found.get
-                            out: {value: reason}
 result:
   success: success
   cause: reason
-  record: [target, cue, visible, success, reason]
+  record: [target, cue, visible, views, localized, collision, success, reason]

@@ -178,7 +178,7 @@ void SimRobotDriver::remember_swept(const std::vector<JointVector>& path) {
   }
 }
 
-void SimRobotDriver::reset(const EpisodeSpec& episode, Context& ctx) {
+void SimRobotDriver::reset(const EpisodeSpec& episode, Context&) {
   episode_ = episode;
   const std::string file = episode.scene.empty() ? default_scene_ : episode.scene;
   scene_ = std::make_shared<world::Scene>(world::load_scene(file));

@@ -22,10 +22,10 @@ class VideoRobotDriver final : public RobotDriver {
   std::vector<EpisodeSpec> episodes(const std::string& scene, Context& ctx) override;
   Video history(Context& ctx) override;
   RgbdFrame observe(Context& ctx) override;
-  std::optional<JointVector> reach_camera(const Pose& T_base_camera, Context& ctx) override;
-  MotionResult move_camera(const Pose& T_base_camera, Context& ctx) override;
-  MotionResult move_joints(const std::vector<JointVector>& path, Context& ctx) override;
-  GraspResult grasp(const Grasp& grasp, Context& ctx) override;
+  std::optional<JointVector> reach_camera(const Pose& T_base_camera, const Map* map, Context& ctx) override;
+  MotionResult move_camera(const Pose& T_base_camera, const Map* map, Context& ctx) override;
+  MotionResult move_joints(const std::vector<JointVector>& path, const Map* map, Context& ctx) override;
+  GraspResult grasp(const Grasp& grasp, const Map* map, Context& ctx) override;
   JointVector joints(Context& ctx) override;
 
  private:

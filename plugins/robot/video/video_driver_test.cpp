@@ -39,8 +39,8 @@ TEST(RobotVideoDriver, ReadsAFolderOfFramesInNameOrder) {
   EXPECT_EQ(v.frames[2]->color.at(0, 0, 0), 255 - 20);  // red channel of f2 (RGB order)
   EXPECT_EQ(v.frames[2]->color.at(0, 0, 2), 20);
   EXPECT_DOUBLE_EQ(v.frames[1]->stamp, 1.0 / 15.0);
-  EXPECT_FALSE(drv.move_camera(Pose::Identity(), h.context()).ok);
-  EXPECT_NE(drv.grasp(Grasp{}, h.context()).reason.find("a plain video cannot move a robot"), std::string::npos);
+  EXPECT_FALSE(drv.move_camera(Pose::Identity(), nullptr, h.context()).ok);
+  EXPECT_NE(drv.grasp(Grasp{}, nullptr, h.context()).reason.find("a plain video cannot move a robot"), std::string::npos);
 }
 
 TEST(RobotVideoDriver, ReadsAVideoFileThroughOpenCv) {

@@ -71,7 +71,7 @@ ViewList keep_feasible(const std::vector<Pose>& candidates, const Map& map, cons
       continue;
     }
     ++checks;
-    auto q = robot->reach_camera(T, ctx);
+    auto q = robot->reach_camera(T, &map, ctx);
     if (!q) {
       ++unreachable;
       continue;

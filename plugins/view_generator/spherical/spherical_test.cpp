@@ -18,14 +18,14 @@ struct HalfReach : RobotDriver {
   std::vector<EpisodeSpec> episodes(const std::string&, Context&) override { return {}; }
   Video history(Context&) override { return {}; }
   RgbdFrame observe(Context&) override { return {}; }
-  std::optional<JointVector> reach_camera(const Pose& T, Context&) override {
+  std::optional<JointVector> reach_camera(const Pose& T, const Map*, Context&) override {
     ++checks;
     if (T.translation().y() < 0) return std::nullopt;
     return JointVector(6, 0.0);
   }
-  MotionResult move_camera(const Pose&, Context&) override { return {}; }
-  MotionResult move_joints(const std::vector<JointVector>&, Context&) override { return {}; }
-  GraspResult grasp(const Grasp&, Context&) override { return {}; }
+  MotionResult move_camera(const Pose&, const Map*, Context&) override { return {}; }
+  MotionResult move_joints(const std::vector<JointVector>&, const Map*, Context&) override { return {}; }
+  GraspResult grasp(const Grasp&, const Map*, Context&) override { return {}; }
   JointVector joints(Context&) override { return {}; }
 };
 
