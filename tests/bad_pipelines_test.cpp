@@ -74,6 +74,8 @@ TEST(GoodPipelines, EveryProjectPipelineValidates) {
   int n = 0;
   for (const auto& e : fs::recursive_directory_iterator(BCSE_PROJECT_PIPELINES)) {
     if (e.path().extension() != ".yaml") continue;
+    // Experiment files (bcse bench) have their own schema and test (bench_tests).
+    if (e.path().parent_path().filename() == "experiments") continue;
     ++n;
     EXPECT_EQ(errors_of(e.path()), "") << e.path();
   }

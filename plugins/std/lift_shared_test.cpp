@@ -62,7 +62,8 @@ TEST(StdLiftShared, PixelTo3DToPixelRoundTripsOnRealFrames) {
           EXPECT_TRUE(hole) << "a pixel with valid depth was refused at " << u << "," << v;
           continue;
         }
-        const Vec3 p_cam = f.T_base_camera.inverse() * out.at("point").as<Vec3>();
+        // 7-Scenes poses are not exactly orthonormal: invert the matrix, not the isometry.
+        const Vec3 p_cam = (f.T_base_camera.matrix().inverse() * out.at("point").as<Vec3>().homogeneous()).head<3>();
         const auto back = f.intrinsics.project(p_cam);
         ASSERT_TRUE(back.has_value());
         EXPECT_NEAR(back->x(), px.u, 1e-6);
@@ -92,7 +93,7 @@ TEST(StdLiftShared, ARealDepthHoleIsLiftedFromValidNeighbours) {
       const auto out = h.run("lift", {{"pixel", px}, {"frame", fv}});
       if (!out.at("valid").as<bool>()) continue;
       // The depth used is one of the nearest valid neighbours' depths.
-      const double z = (f.T_base_camera.inverse() * out.at("point").as<Vec3>()).z();
+      const double z = (f.T_base_camera.matrix().inverse() * out.at("point").as<Vec3>().homogeneous()).z();
       double lo = 1e9, hi = 0;
       for (int r = 1; r <= 8 && hi == 0; ++r)
         for (int y = v - r; y <= v + r; ++y)

@@ -7,6 +7,8 @@ target_include_directories(bcse_reach
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${BCSE_SCENE_CONVERSION_DIR})
 target_link_libraries(bcse_reach PUBLIC bcse_sdk PRIVATE bcse_robot bcse_world)
+# Installed beside libbcse_robot and libbcse_world: RUNPATH is not inherited from bcse.
+set_target_properties(bcse_reach PROPERTIES INSTALL_RPATH "$ORIGIN")
 install(TARGETS bcse_reach LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 if(BCSE_BUILD_TESTS)

@@ -44,7 +44,7 @@ TEST(SceneLoader, DefaultSceneLoads) {
   EXPECT_EQ(s.bodies[0].kind, BodyKind::Table);
   EXPECT_EQ(s.events.size(), 4u);
   EXPECT_EQ(s.events[1].action, "put_into");
-  EXPECT_EQ(s.queries.size(), 4u);
+  EXPECT_EQ(s.queries.size(), 3u);  // handle, cup, stem
   EXPECT_EQ(s.queries[0].target_part, "handle");
   // The pear mesh came in through assimp.
   const Body& pear = s.bodies[s.find("pear")];
