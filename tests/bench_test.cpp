@@ -138,7 +138,9 @@ TEST(Bench, CrashingAndHangingEpisodesAreRecordedAndTheRestFinish) {
   ASSERT_EQ(base.size(), 4u);
   EXPECT_EQ(eps[1]["query"], "q2");
   EXPECT_EQ(eps[1]["status"], "error");
-  EXPECT_EQ(eps[1]["cause"], "crashed: SIGSEGV (Segmentation fault)");
+  // Under AddressSanitizer (abort_on_error) the segfault is reported and ends as SIGABRT.
+  const std::string cause = eps[1]["cause"];
+  EXPECT_TRUE(cause == "crashed: SIGSEGV (Segmentation fault)" || cause == "crashed: SIGABRT (Aborted)") << cause;
   EXPECT_TRUE(eps[1]["results"]["views"].is_null());
   EXPECT_EQ(eps[2]["query"], "q3");
   EXPECT_EQ(eps[2]["cause"], "timed out after 2 s (episode process killed)");
