@@ -5,6 +5,7 @@
 #include <assimp/scene.h>
 
 #include <stdexcept>
+#include <string>
 
 namespace bcse::world::detail {
 
@@ -13,6 +14,13 @@ std::shared_ptr<TriangleMesh> load_mesh_file(const std::filesystem::path& path, 
   const aiScene* scene = importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                                               aiProcess_PreTransformVertices);
   if (!scene || !scene->mRootNode) throw std::runtime_error(importer.GetErrorString());
+  // Bounded work downstream (rendering BVH, physics, collision): documented in docs/scenes.md.
+  std::size_t faces = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) faces += scene->mMeshes[m]->mNumFaces;
+  if (faces > kMaxMeshTriangles) {
+    throw std::runtime_error(std::to_string(faces) + " triangles, more than the limit of " +
+                             std::to_string(kMaxMeshTriangles));
+  }
   auto mesh = std::make_shared<TriangleMesh>();
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* am = scene->mMeshes[m];

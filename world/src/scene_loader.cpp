@@ -7,7 +7,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <map>
 #include <set>
@@ -51,6 +53,29 @@ std::string expected_one_of(const std::string& got, const std::vector<std::strin
   if (!best.empty() && bd <= std::max<std::size_t>(2, got.size() / 3)) return "expected '" + best + "' (the nearest known name)";
   return "expected one of: " + join(known);
 }
+
+// Bounds on what a scene file may ask for (docs/scenes.md).
+constexpr std::uintmax_t kMaxSceneBytes = 16u << 20;
+constexpr std::uintmax_t kMaxMeshBytes = 64u << 20;
+constexpr std::size_t kMaxSceneNodes = 1000000;
+constexpr double kMaxFps = 90.0;  // the D435's fastest depth stream
+constexpr int kMaxImageSide = 4096;  // pixels per image side
+constexpr std::size_t kMaxEvents = 64;  // events of one history
+
+// Nodes with aliases expanded, stopping past the budget (an alias bomb of a few
+// hundred bytes stands for billions of nodes).
+std::size_t count_nodes(const YAML::Node& n, std::size_t count, int depth) {
+  if (++count > kMaxSceneNodes || depth > 100) return kMaxSceneNodes + 1;
+  if (n.IsSequence()) {
+    for (const auto& c : n)
+      if ((count = count_nodes(c, count, depth + 1)) > kMaxSceneNodes) return count;
+  } else if (n.IsMap()) {
+    for (const auto& kv : n)
+      if ((count = count_nodes(kv.second, count + 1, depth + 1)) > kMaxSceneNodes) return count;
+  }
+  return count;
+}
+bool within_node_budget(const YAML::Node& root) { return count_nodes(root, 0, 0) <= kMaxSceneNodes; }
 
 class Reader {
  public:
@@ -122,9 +147,14 @@ class Reader {
     std::vector<double> out;
     for (const auto& e : v) {
       try {
+        if (!e.IsScalar()) throw YAML::Exception(e.Mark(), "");
         out.push_back(e.as<double>());
       } catch (const YAML::Exception&) {
         error(e.Mark(), "'" + key + "' of " + ctx + " holds a non-number", want);
+        return std::nullopt;
+      }
+      if (!std::isfinite(out.back())) {
+        error(e.Mark(), "'" + key + "' of " + ctx + " holds " + e.Scalar(), "expected finite numbers");
         return std::nullopt;
       }
     }
@@ -242,15 +272,36 @@ ShapeSpec read_shape(Reader& r, const YAML::Node& n, const std::string& ctx, con
   if (type == "mesh" || n["file"]) {
     if (auto f = r.text(n, "file", ctx, type == "mesh")) {
       const std::filesystem::path path = r.base() / *f;
+      const std::string ext = [&] {
+        std::string e = std::filesystem::path(*f).extension().string();
+        for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        return e;
+      }();
+      const std::filesystem::path rel = std::filesystem::path(*f).lexically_normal();
+      const bool escapes = std::filesystem::path(*f).is_absolute() || rel.empty() || *rel.begin() == "..";
       Vec3 scale = Vec3::Ones();
       if (n["scale"] && n["scale"].IsScalar()) {
         scale = Vec3::Constant(r.positive(n, "scale", ctx, 1.0, false));
       } else if (auto sc = r.list(n, "scale", ctx, 3, 3)) {
         scale = Vec3((*sc)[0], (*sc)[1], (*sc)[2]);
       }
-      if (!std::filesystem::exists(path)) {
+      std::error_code ec;
+      if (escapes) {
+        r.error(n["file"].Mark(), "mesh file '" + *f + "' of " + ctx + " is outside the scene's folder",
+                "expected a path relative to the scene file, inside its folder");
+      } else if (ext != ".obj" && ext != ".stl" && ext != ".ply") {
+        r.error(n["file"].Mark(), "mesh file '" + *f + "' of " + ctx + " has an unsupported format",
+                "expected an OBJ, STL or PLY file (.obj, .stl, .ply)");
+      } else if (!std::filesystem::exists(path)) {
         r.error(n["file"].Mark(), "mesh file '" + *f + "' of " + ctx + " does not exist",
                 "expected an OBJ, STL or PLY file (relative to the scene file)");
+      } else if (!std::filesystem::is_regular_file(path)) {
+        r.error(n["file"].Mark(), "mesh file '" + *f + "' of " + ctx + " is not a regular file",
+                "expected an OBJ, STL or PLY file, not a folder, FIFO or device");
+      } else if (std::filesystem::file_size(path, ec) > kMaxMeshBytes) {
+        r.error(n["file"].Mark(), "mesh file '" + *f + "' of " + ctx + " is larger than " +
+                                      std::to_string(kMaxMeshBytes >> 20) + " MiB",
+                "expected a smaller mesh");
       } else {
         try {
           s.mesh = detail::load_mesh_file(path, scale);
@@ -418,8 +469,16 @@ void read_camera(Reader& r, const YAML::Node& n, Scene& scene) {
     if (!r.is_map(k, "camera intrinsics")) return;
     r.check_keys(k, {"width", "height", "fx", "fy", "cx", "cy", "min_depth", "max_depth"}, "camera intrinsics");
     auto& K = scene.intrinsics;
-    K.width = static_cast<int>(r.positive(k, "width", "camera intrinsics", K.width, false));
-    K.height = static_cast<int>(r.positive(k, "height", "camera intrinsics", K.height, false));
+    // An image size beyond the limit would end in a bare allocation failure later.
+    for (const char* key : {"width", "height"}) {
+      const double v = r.positive(k, key, "camera intrinsics", std::string(key) == "width" ? K.width : K.height, false);
+      if (v > kMaxImageSide || v != std::floor(v)) {
+        r.error(k[key].Mark(), std::string("camera ") + key + " is " + Reader::fmt(v),
+                "expected a whole number of pixels, at most " + std::to_string(kMaxImageSide));
+        continue;
+      }
+      (std::string(key) == "width" ? K.width : K.height) = static_cast<int>(v);
+    }
     K.fx = r.positive(k, "fx", "camera intrinsics", K.fx, false);
     K.fy = r.positive(k, "fy", "camera intrinsics", K.fy, false);
     K.cx = r.positive(k, "cx", "camera intrinsics", K.cx, false);
@@ -467,6 +526,12 @@ void read_events(Reader& r, const YAML::Node& n, Scene& scene) {
   if (!n) return;
   if (!n.IsSequence()) {
     r.error(n.Mark(), "events is not a list", "expected a list of events");
+    return;
+  }
+  if (n.size() > kMaxEvents) {
+    // Each event is seconds of rendered RGB-D video held in memory.
+    r.error(n.Mark(), "the history has " + std::to_string(n.size()) + " events",
+            "expected at most " + std::to_string(kMaxEvents));
     return;
   }
   for (const auto& e : n) {
@@ -549,6 +614,27 @@ void read_queries(Reader& r, const YAML::Node& n, Scene& scene) {
   }
 }
 
+// yaml-cpp keeps both entries of a repeated key and answers with the first: the
+// second would be silently ignored. Aliased nodes are visited once.
+void report_duplicate_keys(Reader& r, const YAML::Node& n, std::set<int>& seen) {
+  if (!n.IsMap() && !n.IsSequence()) return;
+  if (!seen.insert(n.Mark().pos).second) return;  // an alias of a collection already checked
+  if (n.IsSequence()) {
+    for (const auto& c : n) report_duplicate_keys(r, c, seen);
+    return;
+  }
+  std::set<std::string> keys;
+  for (const auto& kv : n) {
+    if (kv.first.IsScalar() && !keys.insert(kv.first.Scalar()).second)
+      r.error(kv.first.Mark(), "duplicate key '" + kv.first.Scalar() + "'", "expected each key once per mapping");
+    report_duplicate_keys(r, kv.second, seen);
+  }
+}
+void report_duplicate_keys(Reader& r, const YAML::Node& root) {
+  std::set<int> seen;
+  report_duplicate_keys(r, root, seen);
+}
+
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::string& name, const std::filesystem::path& base_dir) {
@@ -561,6 +647,13 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::f
     throw SceneError("invalid scene " + name + ":\n" + r.problems().front(), r.problems());
   }
   Scene scene;
+  if (!within_node_budget(root)) {
+    r.error(root.Mark(), "the scene has more than " + std::to_string(kMaxSceneNodes) +
+                             " YAML nodes with aliases expanded, or nests deeper than 100",
+            "expected a smaller scene (an alias bomb?)");
+    throw SceneError("invalid scene " + name + ":\n" + r.problems().front(), r.problems());
+  }
+  report_duplicate_keys(r, root);
   if (!root.IsMap()) {
     r.error(root.Mark(), "the scene is not a mapping", "expected top-level keys such as 'objects:'");
   } else {
@@ -571,6 +664,10 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::f
       else scene.seed = static_cast<std::uint64_t>(*s);
     }
     scene.fps = r.positive(root, "fps", "scene", 15.0, false);
+    if (scene.fps > kMaxFps) {
+      r.error(root["fps"].Mark(), "'fps' of scene is " + Reader::fmt(scene.fps), "expected at most " + Reader::fmt(kMaxFps));
+      scene.fps = 15.0;
+    }
     read_camera(r, root["camera"], scene);
     read_lights(r, root["lights"], scene);
     std::set<std::string> names{"table"};
@@ -597,6 +694,18 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::f
 }
 
 Scene load_scene(const std::filesystem::path& path) {
+  // Only regular files of bounded size: a FIFO would block, a device never end.
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  const auto fail = [&](const std::string& what, const std::string& expected) {
+    const std::string m = path.string() + ":1:1: error: " + what + ", " + expected;
+    return SceneError(m, {m});
+  };
+  if (std::filesystem::is_directory(st)) throw fail("the scene path is a folder", "expected a YAML file");
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+    throw fail("the scene path is not a regular file (a FIFO, socket or device)", "expected a YAML file");
+  if (std::filesystem::exists(st) && std::filesystem::file_size(path, ec) > kMaxSceneBytes)
+    throw fail("the scene file is larger than " + std::to_string(kMaxSceneBytes >> 20) + " MiB", "expected a smaller file");
   std::ifstream in(path);
   if (!in) throw SceneError(path.string() + ":1:1: error: cannot open the scene file, expected a readable YAML file",
                             {path.string() + ":1:1: error: cannot open the scene file, expected a readable YAML file"});
