@@ -74,12 +74,18 @@ btCollisionShape* ShapeStore::make(const CollisionShape& s, bool movable) {
     case T::ConvexMesh: return hull(s.vertices);
     case T::TriangleMesh: {
       if (movable) return hull(s.vertices);
-      auto mesh = std::make_unique<btTriangleMesh>();
-      for (const auto& t : s.triangles) {
-        mesh->addTriangle(to_bt(s.vertices.at(static_cast<size_t>(t.x()))), to_bt(s.vertices.at(static_cast<size_t>(t.y()))),
-                          to_bt(s.vertices.at(static_cast<size_t>(t.z()))), true);
-      }
       if (s.triangles.empty()) throw std::runtime_error("a triangle mesh needs triangles");
+      // The shape's vertices are already shared by index: handed over as they
+      // are (Bullet's own vertex welding is quadratic in the vertex count).
+      auto mesh = std::make_unique<btTriangleMesh>();
+      mesh->preallocateVertices(static_cast<int>(s.vertices.size()));
+      mesh->preallocateIndices(static_cast<int>(3 * s.triangles.size()));
+      for (const auto& v : s.vertices) mesh->findOrAddVertex(to_bt(v), false);
+      const int nv = static_cast<int>(s.vertices.size());
+      for (const auto& t : s.triangles) {
+        if (t.minCoeff() < 0 || t.maxCoeff() >= nv) throw std::runtime_error("a triangle refers to a missing vertex");
+        mesh->addTriangleIndices(t.x(), t.y(), t.z());
+      }
       auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
       meshes_.push_back(std::move(mesh));
       return keep(std::move(shape));

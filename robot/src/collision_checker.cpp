@@ -43,6 +43,48 @@ double halton(int index, int base) {
   return r;
 }
 
+/// The 8 corners of a shape's bounding box, in the frame the object is posed in.
+void add_corners(const CollisionObject& o, std::vector<Vec3>& out) {
+  const CollisionShape& sh = o.shape;
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  switch (sh.type) {
+    case CollisionShape::Type::Box: hi = 0.5 * sh.size; lo = -hi; break;
+    case CollisionShape::Type::Sphere: hi = Vec3::Constant(sh.radius); lo = -hi; break;
+    case CollisionShape::Type::Cylinder: hi = Vec3(sh.radius, sh.radius, 0.5 * sh.length); lo = -hi; break;
+    case CollisionShape::Type::Capsule: hi = Vec3(sh.radius, sh.radius, 0.5 * sh.length + sh.radius); lo = -hi; break;
+    default:
+      if (sh.vertices.empty()) break;
+      lo = hi = sh.vertices.front();
+      for (const auto& v : sh.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+      if (sh.type == CollisionShape::Type::Voxels) lo.array() -= 0.5 * sh.voxel_size, hi.array() += 0.5 * sh.voxel_size;
+  }
+  for (int k = 0; k < 8; ++k) {
+    out.push_back(o.pose * Vec3(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z()));
+  }
+}
+
+int joint_steps(const JointVector& from, const JointVector& to, double resolution) {
+  if (from.size() != to.size()) throw std::invalid_argument("path ends have different sizes");
+  if (!(resolution > 0)) throw std::invalid_argument("path resolution must be positive");
+  resolution = std::min(resolution, kMaxJointStep);
+  double max_step = 0;
+  for (size_t i = 0; i < from.size(); ++i) max_step = std::max(max_step, std::abs(to[i] - from[i]));
+  if (!std::isfinite(max_step)) throw std::invalid_argument("path ends are not finite");
+  return std::max(1, static_cast<int>(std::ceil(max_step / resolution)));
+}
+
+std::vector<JointVector> lerp_samples(const JointVector& from, const JointVector& to, int steps) {
+  std::vector<JointVector> out;
+  out.reserve(static_cast<size_t>(steps) + 1);
+  for (int k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) / steps;
+    JointVector q(from.size());
+    for (size_t i = 0; i < q.size(); ++i) q[i] = from[i] + t * (to[i] - from[i]);
+    out.push_back(std::move(q));
+  }
+  return out;
+}
+
 }  // namespace
 
 struct CollisionChecker::Impl : btOverlapFilterCallback {
@@ -57,6 +99,10 @@ struct CollisionChecker::Impl : btOverlapFilterCallback {
     std::string name;
     int model_index = 0;  ///< index into model links (fk_all order)
     bool is_static = false;
+    bool attached = false;              ///< carried object, not part of the model
+    Pose offset = Pose::Identity();     ///< pose in the model link's frame
+    std::vector<Vec3> corners;          ///< bounding-box corners in the model link's frame
+    std::unique_ptr<detail::ShapeStore> own_shapes;  ///< attached objects only
     std::unique_ptr<btCollisionObject> object;
   };
   struct SceneBody {
@@ -91,7 +137,9 @@ struct CollisionChecker::Impl : btOverlapFilterCallback {
 
   void set_pose(const JointVector& q) {
     const std::vector<Pose> poses = model->fk_all(q, gripper);
-    for (auto& l : links) l.object->setWorldTransform(detail::to_bt(poses[static_cast<size_t>(l.model_index)]));
+    for (auto& l : links) {
+      l.object->setWorldTransform(detail::to_bt(poses[static_cast<size_t>(l.model_index)] * l.offset));
+    }
     world.updateAabbs();
     world.computeOverlappingPairs();
   }
@@ -169,6 +217,7 @@ CollisionChecker::CollisionChecker(RobotModelPtr model, CollisionCheckerOptions 
     l.is_static = std::find(statics.begin(), statics.end(), geo.link) != statics.end();
     l.object = std::make_unique<btCollisionObject>();
     l.object->setCollisionShape(m.robot_shapes.make_compound(geo.shapes, true));
+    for (const auto& o : geo.shapes) add_corners(o, l.corners);
     l.object->setUserIndex(static_cast<int>(m.links.size()));
     l.object->setUserIndex2(kLinkKind);
     m.links.push_back(std::move(l));
@@ -280,6 +329,76 @@ void CollisionChecker::clear_allowed_contacts() {
   impl_->refilter();
 }
 
+void CollisionChecker::attach(const std::string& link, const CollisionObject& object,
+                              const std::vector<std::string>& touching) {
+  Impl& m = *impl_;
+  const auto names = m.model->link_names();
+  const auto it = std::find(names.begin(), names.end(), link);
+  if (it == names.end()) throw std::invalid_argument("attach: the robot has no link '" + link + "'");
+  if (!object.pose.matrix().allFinite()) throw std::invalid_argument("attach: the object's pose is not finite");
+  for (size_t i = 0; i < m.links.size(); ++i) {
+    if (m.links[i].attached && m.links[i].name == object.name) {
+      throw std::invalid_argument("attach: '" + object.name + "' is already attached (detach_all first)");
+    }
+  }
+  Impl::LinkBody l;
+  l.name = object.name;
+  l.model_index = static_cast<int>(it - names.begin());
+  l.attached = true;
+  l.offset = object.pose;
+  CollisionObject centred = object;
+  centred.pose = Pose::Identity();
+  add_corners(centred, l.corners);
+  for (auto& c : l.corners) c = object.pose * c;
+  l.own_shapes = std::make_unique<detail::ShapeStore>();
+  l.object = std::make_unique<btCollisionObject>();
+  l.object->setCollisionShape(l.own_shapes->make(object.shape, true));
+  const size_t index = m.links.size();
+  l.object->setUserIndex(static_cast<int>(index));
+  l.object->setUserIndex2(kLinkKind);
+  m.links.push_back(std::move(l));
+  for (auto& row : m.self_disabled) row.push_back(0);
+  m.self_disabled.emplace_back(index + 1, 0);
+  m.self_disabled[index][index] = 1;
+  // Never against the link carrying it, links rigidly attached to that one, or those holding it.
+  std::vector<std::string> near = touching;
+  near.push_back(link);
+  for (const auto& [a, b] : m.model->adjacent_link_pairs()) {
+    if (a == link) near.push_back(b);
+    if (b == link) near.push_back(a);
+  }
+  for (size_t j = 0; j < index; ++j) {
+    const bool held_by = std::find(near.begin(), near.end(), m.links[j].name) != near.end();
+    if (held_by) m.self_disabled[index][j] = m.self_disabled[j][index] = 1;
+  }
+  for (auto& s : m.scene) m.rebuild_allowed(*s);
+  m.world.addCollisionObject(m.links.back().object.get(), kRobotGroup, kRobotGroup | kSceneGroup);
+  m.refilter();
+}
+
+size_t CollisionChecker::detach_all() {
+  Impl& m = *impl_;
+  size_t n = 0;
+  while (!m.links.empty() && m.links.back().attached) {
+    m.world.removeCollisionObject(m.links.back().object.get());
+    m.links.pop_back();
+    ++n;
+  }
+  if (n == 0) return 0;
+  m.self_disabled.resize(m.links.size());
+  for (auto& row : m.self_disabled) row.resize(m.links.size());
+  for (auto& s : m.scene) m.rebuild_allowed(*s);
+  m.refilter();
+  return n;
+}
+
+std::vector<std::string> CollisionChecker::attached_names() const {
+  std::vector<std::string> out;
+  for (const auto& l : impl_->links)
+    if (l.attached) out.push_back(l.name);
+  return out;
+}
+
 std::vector<Contact> CollisionChecker::contacts(const JointVector& q) {
   if (q.size() != impl_->model->dof()) throw std::invalid_argument("wrong number of joint values");
   impl_->set_pose(q);
@@ -298,19 +417,45 @@ CheckResult CollisionChecker::check_configuration(const JointVector& q) {
 }
 
 std::vector<JointVector> CollisionChecker::interpolate(const JointVector& from, const JointVector& to, double resolution) {
-  if (from.size() != to.size()) throw std::invalid_argument("path ends have different sizes");
-  if (!(resolution > 0)) throw std::invalid_argument("path resolution must be positive");
-  double max_step = 0;
-  for (size_t i = 0; i < from.size(); ++i) max_step = std::max(max_step, std::abs(to[i] - from[i]));
-  const int steps = std::max(1, static_cast<int>(std::ceil(max_step / resolution)));
-  std::vector<JointVector> out;
-  out.reserve(static_cast<size_t>(steps) + 1);
-  for (int k = 0; k <= steps; ++k) {
-    const double t = static_cast<double>(k) / steps;
-    JointVector q(from.size());
-    for (size_t i = 0; i < q.size(); ++i) q[i] = from[i] + t * (to[i] - from[i]);
-    out.push_back(std::move(q));
+  return lerp_samples(from, to, joint_steps(from, to, resolution));
+}
+
+std::vector<JointVector> CollisionChecker::samples(const JointVector& from, const JointVector& to,
+                                                   double resolution) const {
+  const Impl& m = *impl_;
+  int steps = joint_steps(from, to, resolution);
+  // Refine until no box corner moves more than the Cartesian step between two
+  // samples (measured at the samples: between two close ones the motion is
+  // nearly straight). Two rounds: the second corrects the first's estimate.
+  for (int round = 0; round < 2; ++round) {
+    auto out = lerp_samples(from, to, steps);
+    if (from.size() != m.model->dof()) return out;
+    double worst = 0;
+    std::vector<Vec3> prev;
+    for (size_t k = 0; k < out.size(); ++k) {
+      const auto poses = m.model->fk_all(out[k], m.gripper);
+      std::vector<Vec3> now;
+      for (const auto& l : m.links) {
+        if (l.is_static) continue;
+        const Pose& T = poses[static_cast<size_t>(l.model_index)];
+        for (const auto& c : l.corners) now.push_back(T * c);
+      }
+      for (size_t i = 0; k > 0 && i < now.size(); ++i) worst = std::max(worst, (now[i] - prev[i]).norm());
+      prev = std::move(now);
+    }
+    if (worst <= kMaxCartesianStep) return out;
+    steps = static_cast<int>(std::ceil(steps * worst / kMaxCartesianStep * 1.05));
   }
+  return lerp_samples(from, to, steps);
+}
+
+std::vector<JointVector> CollisionChecker::samples(const std::vector<JointVector>& waypoints, double resolution) const {
+  std::vector<JointVector> out;
+  for (size_t w = 0; w + 1 < waypoints.size(); ++w) {
+    auto seg = samples(waypoints[w], waypoints[w + 1], resolution);
+    out.insert(out.end(), seg.begin() + (w == 0 ? 0 : 1), seg.end());
+  }
+  if (waypoints.size() == 1) out.push_back(waypoints.front());
   return out;
 }
 
@@ -332,7 +477,7 @@ PathCheckResult CollisionChecker::check_waypoints(const std::vector<JointVector>
       return {false, "waypoint " + std::to_string(w) + ": " + *v, -1, 0};
     }
   }
-  const auto samples = densify(waypoints, resolution);
+  const auto samples = this->samples(waypoints, resolution);
   // Ends first: a bad goal is the most common refusal and the cheapest to find.
   std::vector<size_t> order;
   order.push_back(samples.size() - 1);

@@ -62,6 +62,10 @@ IkResult RobotModel::ik(const std::string& link, const Pose& T_base_link, const 
     result.reason = "link '" + link + "' is not moved by exactly the arm joints";
     return result;
   }
+  if (!T_base_link.matrix().allFinite()) {
+    result.reason = "the target pose is not finite (NaN or infinite values)";
+    return result;
+  }
   const size_t n = dof();
   if (seed.size() != n) {
     result.reason = "seed has " + std::to_string(seed.size()) + " values, expected " + std::to_string(n);
@@ -111,7 +115,7 @@ IkResult RobotModel::ik(const std::string& link, const Pose& T_base_link, const 
       best_pos = pe;
       best_rot = re;
     }
-    if (pe > options.position_tolerance || re > options.orientation_tolerance) return false;
+    if (!(pe <= options.position_tolerance && re <= options.orientation_tolerance)) return false;  // NaN fails too
     if (options.accept && !options.accept(q)) {
       ++rejected;
       return false;

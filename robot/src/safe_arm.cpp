@@ -38,7 +38,7 @@ MotionResult SafeArm::execute(const MotionResult& planned) {
   const auto check = checker_->check_waypoints(planned.waypoints, options_.path_resolution);
   if (!check.ok) return refuse("refused: " + check.reason);
   MotionResult done = planned;
-  done.path = CollisionChecker::densify(planned.waypoints, options_.path_resolution);
+  done.path = checker_->samples(planned.waypoints, options_.path_resolution);
   if (executor_) executor_(done.path);
   q_ = done.path.back();
   return done;
@@ -55,7 +55,7 @@ MotionResult SafeArm::plan_along_from(const JointVector& from, const std::vector
   }
   r.ok = true;
   r.waypoints = full;
-  r.path = CollisionChecker::densify(full, options_.path_resolution);
+  r.path = checker_->samples(full, options_.path_resolution);
   return r;
 }
 
@@ -63,6 +63,10 @@ MotionResult SafeArm::plan_link_from(const JointVector& from, const std::string&
   MotionResult r;
   if (link.empty()) {
     r.reason = "refused: the robot has no such frame";
+    return r;
+  }
+  if (!T_base_link.matrix().allFinite()) {
+    r.reason = "refused: the target pose is not finite (NaN or infinite values)";
     return r;
   }
   IkOptions ik = options_.ik;
@@ -100,7 +104,7 @@ MotionResult SafeArm::plan_link_from(const JointVector& from, const std::string&
     if (q == sol.q) r.waypoints = route;
   }
   r.ok = true;
-  r.path = CollisionChecker::densify(r.waypoints, options_.path_resolution);
+  r.path = checker_->samples(r.waypoints, options_.path_resolution);
   return r;
 }
 

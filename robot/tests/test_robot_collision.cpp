@@ -82,7 +82,7 @@ TEST(RobotCollision, PathThroughTheTableIsRefusedWithFirstBadSample) {
   ASSERT_FALSE(r.ok);
   EXPECT_GT(r.first_bad_index, 0);
   EXPECT_NE(r.reason.find("collides with table"), std::string::npos) << r.reason;
-  const auto samples = CollisionChecker::interpolate(a, b, 0.02);
+  const auto samples = c->samples(a, b, 0.02);
   EXPECT_TRUE(c->check_configuration(samples[static_cast<size_t>(r.first_bad_index) - 1]).ok);
   EXPECT_FALSE(c->check_configuration(samples[static_cast<size_t>(r.first_bad_index)]).ok);
 }
@@ -161,4 +161,79 @@ TEST(RobotCollision, SharedRealUrdfChecks) {
   const auto r = c.check_configuration({0.0, 1.6, 0.6, 0.0, 0.0, 0.0});
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.reason.find("table"), std::string::npos) << r.reason;
+}
+
+TEST(RobotCollision, CoarseResolutionStillChecksBetweenTheEnds) {
+  auto c = make_checker();
+  // A 0.2 rad turn of the base; a 1 cm cube where a hand link passes halfway,
+  // clear of the arm at both ends.
+  const JointVector a = kObserve;
+  JointVector b = kObserve, mid = kObserve;
+  b[0] += 0.2;
+  mid[0] += 0.1;
+  bool placed = false;
+  const Pose G = c->model().fk_grasp(mid);
+  for (const double y : {0.058, -0.058, 0.0})  // the open fingers, then the palm's middle
+    for (const double z : {-0.022, -0.06, -0.1}) {
+      if (placed) break;
+      Pose P = Pose::Identity();
+      P.translation() = G * Vec3(0, y, z);
+      c->set_scene(fixtures::table_scene());
+      c->add_object({"cube", P, CollisionShape::box(Vec3::Constant(0.01))});
+      placed = c->check_configuration(a).ok && c->check_configuration(b).ok && !c->check_configuration(mid).ok;
+    }
+  ASSERT_TRUE(placed) << "no hand link passes a cube that both ends clear";
+  // A path resolution of 0.2 rad (the param's maximum) may not skip the middle.
+  const auto r = c->check_path(a, b, 0.2);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("collides with cube"), std::string::npos) << r.reason;
+  // Between two samples no joint moves more than kMaxJointStep, and the grasp
+  // frame (inside the arm's boxes) no more than kMaxCartesianStep.
+  const auto s = c->samples(a, b, 0.2);
+  for (size_t k = 1; k < s.size(); ++k) {
+    for (size_t j = 0; j < a.size(); ++j) EXPECT_LE(std::abs(s[k][j] - s[k - 1][j]), kMaxJointStep + 1e-12);
+    EXPECT_LE((c->model().fk_grasp(s[k]).translation() - c->model().fk_grasp(s[k - 1]).translation()).norm(),
+              kMaxCartesianStep + 1e-9);
+  }
+}
+
+TEST(RobotCollision, LongReachMovesAreRefinedToTheCartesianStep) {
+  auto c = make_checker();
+  c->set_scene({});
+  // Stretched out, a turn of the base sweeps the hand fastest: the joint step
+  // alone (0.02 rad at about 0.7 m) would move it 14 mm.
+  const JointVector a{0.0, 1.2, 0.2, 0.0, 0.0, 0.0};
+  JointVector b = a;
+  b[0] = 0.3;
+  const auto s = c->samples(a, b, 0.02);
+  EXPECT_GT(s.size(), CollisionChecker::interpolate(a, b, 0.02).size());
+  for (size_t k = 1; k < s.size(); ++k)
+    EXPECT_LE((c->model().fk_grasp(s[k]).translation() - c->model().fk_grasp(s[k - 1]).translation()).norm(),
+              kMaxCartesianStep + 1e-9);
+}
+
+TEST(RobotCollision, AttachedObjectMovesWithTheLinkAndMeetsTheTable) {
+  auto c = make_checker();
+  // The hand above the table, its approach axis pointing down.
+  const JointVector q = kObserve;
+  ASSERT_TRUE(c->check_configuration(q).ok);
+  const Pose G = c->model().fk_grasp(q);
+  // A rod hanging straight down from the grasp frame, 5 cm longer than the way to the table top.
+  const double length = G.translation().z() - fixtures::table_surface_z() + 0.05;
+  ASSERT_GT(length, 0.06);
+  Pose P = Pose::Identity();
+  P.linear() = G.linear().transpose();  // axes along the base's
+  P.translation() = G.linear().transpose() * Vec3(0, 0, -0.5 * length);
+  c->attach(c->model().grasp_link(), {"held object", P, CollisionShape::box(Vec3(0.02, 0.02, length))},
+            {"gripper_base", "gripper_finger_r", "gripper_finger_l"});
+  const auto r = c->check_configuration(q);
+  ASSERT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("held object collides with table"), std::string::npos) << r.reason;
+  // Without the table it is free: between the fingers it touches nothing of the arm.
+  c->set_scene({});
+  EXPECT_TRUE(c->check_configuration(q).ok) << c->check_configuration(q).reason;
+  EXPECT_EQ(c->attached_names(), std::vector<std::string>{"held object"});
+  EXPECT_EQ(c->detach_all(), 1u);
+  c->set_scene(fixtures::table_scene());
+  EXPECT_TRUE(c->check_configuration(q).ok);
 }

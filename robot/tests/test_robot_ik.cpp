@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <iostream>
+#include <limits>
 
 using namespace bcse;
 using namespace bcse::robot;
@@ -89,4 +91,21 @@ TEST(RobotObservationPose, UnreachablePoseIsReportedAndTheSearchFindsAReachableO
   EXPECT_LT(found->T_base_camera.linear().col(1).z(), 0.0);           // image y points down
   EXPECT_LT(position_distance(m->fk_camera(found->q), found->T_base_camera), 1e-4);
   EXPECT_TRUE(reach_observation_pose(*m, found->T_base_camera, observation_home()).ok);
+}
+
+TEST(RobotIk, NonFinitePoseIsNeverReachable) {
+  auto m = RobotModel::load(default_robot_urdf());
+  const JointVector home{0, -0.6, 1.6, -1.0, 0, 0};
+  Pose T = m->fk_camera(home);  // reachable as it is
+  ASSERT_TRUE(m->ik_camera(T, home).ok);
+  for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+    Pose P = T;
+    P.translation().x() = bad;
+    const IkResult r = m->ik_camera(P, home);
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.reason.find("not finite"), std::string::npos) << r.reason;
+    P = T;
+    P.linear()(1, 2) = bad;
+    EXPECT_FALSE(m->ik_camera(P, home).ok);
+  }
 }

@@ -32,6 +32,13 @@ struct Contact {
   double distance = 0;  ///< signed; negative is penetration (metres)
 };
 
+/// Motion checks never sample coarser than this, whatever the caller asks: the
+/// longest joint move between two checked samples (rad) and the longest move of
+/// any corner of the arm's collision boxes (m). A requested resolution may only
+/// refine them.
+constexpr double kMaxJointStep = 0.02;
+constexpr double kMaxCartesianStep = 0.01;
+
 struct CollisionCheckerOptions {
   /// Safety distance to the scene: closer than this counts as a collision
   /// (metres, at most 0.02: Bullet pads its broadphase boxes by that much).
@@ -70,6 +77,15 @@ class CollisionChecker {
   void allow_contact(const std::string& link, const std::string& object);
   void clear_allowed_contacts();
 
+  /// An object carried by `link` (pose in the link's frame), e.g. what the
+  /// gripper holds: it moves with the link and is checked against the scene
+  /// and the arm like a link, except against `touching` (the links holding it).
+  /// Reasons name it `object.name`; its name must be new.
+  void attach(const std::string& link, const CollisionObject& object, const std::vector<std::string>& touching);
+  /// Drops every attached object; returns how many there were.
+  size_t detach_all();
+  std::vector<std::string> attached_names() const;
+
   /// Limits first, then self- and scene collision.
   CheckResult check_configuration(const JointVector& q);
   /// The straight joint-space segment, sampled so that no joint moves more than
@@ -77,7 +93,13 @@ class CollisionChecker {
   PathCheckResult check_path(const JointVector& from, const JointVector& to, double resolution = 0.02);
   /// A polyline through `waypoints`, densified the same way.
   PathCheckResult check_waypoints(const std::vector<JointVector>& waypoints, double resolution = 0.02);
-  /// The samples check_path() checks (first_bad_index indexes this).
+  /// The samples check_path() and check_waypoints() check (first_bad_index
+  /// indexes these): no joint moves more than min(resolution, kMaxJointStep)
+  /// and no corner of a link's (or attached object's) collision box more than
+  /// kMaxCartesianStep between two samples.
+  std::vector<JointVector> samples(const JointVector& from, const JointVector& to, double resolution) const;
+  std::vector<JointVector> samples(const std::vector<JointVector>& waypoints, double resolution) const;
+  /// Joint-space only (no model): steps of at most min(resolution, kMaxJointStep).
   static std::vector<JointVector> interpolate(const JointVector& from, const JointVector& to, double resolution);
   static std::vector<JointVector> densify(const std::vector<JointVector>& waypoints, double resolution);
 
