@@ -28,6 +28,18 @@ std::string mm(double metres) {
   return s.str();
 }
 
+/// The driver's door: a pose must be finite with an orthonormal rotation.
+std::optional<std::string> bad_pose(const Pose& T) {
+  if (!T.matrix().allFinite()) return "the pose is not finite (NaN or infinite values)";
+  const Eigen::Matrix3d R = T.linear();
+  if (!(R.transpose() * R).isApprox(Eigen::Matrix3d::Identity(), 1e-6) || !(R.determinant() > 0)) {
+    return "the pose's rotation is not a rotation matrix";
+  }
+  return std::nullopt;
+}
+
+const char* kHeldName = "held object";
+
 std::vector<fs::path> scene_files(const fs::path& p) {
   if (!fs::is_directory(p)) return {p};
   std::vector<fs::path> out;
@@ -114,7 +126,15 @@ std::vector<Pose> SimRobotDriver::world_poses() const { return world_->poses(); 
 
 void SimRobotDriver::sync_truth_scene() { truth_->set_scene(collision_scene(*scene_, world_poses(), held_)); }
 
-void SimRobotDriver::use_planning_scene(const Map* map, const std::vector<OrientedBox3>& ignore) {
+void SimRobotDriver::use_planning_scene(const Map* map, const std::vector<OrientedBox3>& ignore_in) {
+  std::vector<OrientedBox3> ignore = ignore_in;
+  if (map) {
+    // What the gripper holds is seen in the map where it is: not an obstacle to itself.
+    if (auto b = held_box_now()) {
+      b->extents.array() += 2 * map->voxel_size();
+      ignore.push_back(*b);
+    }
+  }
   PlanningKey key{map, map ? map->revision() : 0, map ? swept_.size() : 0, !ignore.empty()};
   if (ignore.empty() && planning_key_ && *planning_key_ == key) return;  // cached by map revision
   robot::CollisionScene scene = known_;
@@ -140,6 +160,53 @@ OrientedBox3 SimRobotDriver::between_fingers(const Grasp& g, const Map& map) con
   b.rotation = g.T_base_grasp.linear();
   b.center = g.T_base_grasp * Vec3(0, 0, gripper_.finger_centre_z);
   b.extents = Vec3(gripper_.finger_size.x() + 2 * v, g.width + 2 * v, gripper_.finger_size.z() + 2 * v);
+  return b;
+}
+
+OrientedBox3 SimRobotDriver::held_box(const Pose& G, double width, const Map* map) const {
+  const double margin = map ? map->voxel_size() : 0.005;
+  // Without a map the object is known only by the opening the fingers closed to.
+  // Never behind the fingers' base: the palm is there.
+  const double finger_base = gripper_.finger_centre_z - 0.5 * gripper_.finger_size.z();
+  Vec3 lo(-0.5 * std::max(width, gripper_.finger_size.x()), -0.5 * width,
+          std::max(finger_base, gripper_.finger_centre_z - 0.5 * width));
+  Vec3 hi(-lo.x(), -lo.y(), gripper_.finger_centre_z + 0.5 * std::max(width, gripper_.finger_size.z()));
+  if (map) {
+    // The map's surface in the closing region's column, beyond the fingertips
+    // along the approach (what hangs below the fingers), above the table.
+    const Pose Gi = G.inverse();
+    const double half_y = 0.5 * width + margin, half_x = 0.5 * std::max(width, gripper_.finger_size.x()) + margin;
+    const double z0 = finger_base, z1 = z0 + 0.3;
+    bool any = false;
+    for (const Vec3& p : map->surface().points) {
+      if (!(p.z() > table_top_ + margin)) continue;
+      const Vec3 q = Gi * p;
+      if (std::abs(q.y()) > half_y || std::abs(q.x()) > half_x || q.z() < z0 || q.z() > z1) continue;
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+      any = true;
+    }
+    // Surface cells just above the table are left out (they are the table's):
+    // an object whose lowest surface is that close stood on it and reaches down to it.
+    const double down = -G.linear().col(2).z();
+    if (any && down > 0.5) {
+      const double z_table = (G.translation().z() - table_top_) / down;  // along the approach
+      if (hi.z() + 3 * margin >= z_table) hi.z() = std::max(hi.z(), z_table);
+    }
+  }
+  OrientedBox3 b;
+  b.center = 0.5 * (lo + hi);
+  b.extents = (hi - lo).array() + 2 * margin;
+  b.rotation = Eigen::Matrix3d::Identity();
+  return b;
+}
+
+std::optional<OrientedBox3> SimRobotDriver::held_box_now() const {
+  if (!held_local_ || !arm_) return std::nullopt;
+  const Pose T = model_->fk(arm_->joints(), model_->grasp_link());
+  OrientedBox3 b = *held_local_;
+  b.center = T * held_local_->center;
+  b.rotation = T.linear() * held_local_->rotation;
   return b;
 }
 
@@ -186,6 +253,9 @@ void SimRobotDriver::reset(const EpisodeSpec& episode, Context&) {
   world_ = std::make_unique<world::World>(*scene_);  // settles the scene; renders the history from its pose
   const JointVector q_obs = observation_configuration(file);
   held_.assign(scene_->bodies.size(), false);
+  held_local_.reset();
+  checker_->detach_all();
+  truth_->detach_all();
   clock_ = 0;
   frames_rendered_ = 0;
   // The robot knows the table it stands at; everything else only through a map.
@@ -196,6 +266,8 @@ void SimRobotDriver::reset(const EpisodeSpec& episode, Context&) {
       if (o.name != scene_->bodies[i].name) continue;
       o.name = "table";
       known_.push_back(std::move(o));
+      const auto box = world::part_box(scene_->bodies[i], -1, world_->poses()[i]);
+      table_top_ = box.center.z() + 0.5 * (box.rotation.cwiseAbs() * box.extents).z();
     }
   }
   planning_key_.reset();
@@ -268,7 +340,7 @@ RgbdFrame SimRobotDriver::observe(Context&) {
 }
 
 std::optional<JointVector> SimRobotDriver::reach_camera(const Pose& T_base_camera, const Map* map, Context&) {
-  if (stopped_) return std::nullopt;
+  if (stopped_ || bad_pose(T_base_camera)) return std::nullopt;
   use_planning_scene(map);
   apply_allowances();
   // View generators ask this for many candidates, most of them out of reach or
@@ -304,7 +376,7 @@ bcse::MotionResult SimRobotDriver::execute(const robot::MotionResult& plan, bool
     return {r.ok, r.reason};
   }
   // The arm's collision detection: it runs up to the contact and stops there.
-  const auto samples = robot::CollisionChecker::densify(plan.waypoints, motion_.path_resolution);
+  const auto samples = truth_->samples(plan.waypoints, motion_.path_resolution);
   const auto bad = static_cast<size_t>(check.first_bad_index);
   const auto contacts = truth_->contacts(samples[bad]);
   if (bad > 0) {
@@ -325,6 +397,7 @@ bcse::MotionResult SimRobotDriver::execute(const robot::MotionResult& plan, bool
 
 bcse::MotionResult SimRobotDriver::move_camera(const Pose& T_base_camera, const Map* map, Context& ctx) {
   if (stopped_) return {false, kStopped};
+  if (const auto bad = bad_pose(T_base_camera)) return {false, "refused: " + *bad};
   use_planning_scene(map);
   apply_allowances();
   const auto r = execute(arm_->plan_camera_to(T_base_camera), false);
@@ -376,6 +449,8 @@ std::optional<SimRobotDriver::GraspPlan> SimRobotDriver::plan_grasp(const Grasp&
 
 GraspResult SimRobotDriver::grasp(const Grasp& requested, const Map* map, Context& ctx) {
   if (stopped_) return {false, false, kStopped};
+  if (const auto bad = bad_pose(requested.T_base_grasp)) return {false, false, "refused: the grasp " + *bad};
+  if (held_local_) return {false, false, "refused: the gripper already holds an object"};
   if (!(requested.width > 0) || requested.width > gripper_.max_opening) {
     return {false, false,
             "refused: opening " + mm(requested.width) + " mm is outside (0, " + mm(gripper_.max_opening) + "] mm"};
@@ -436,6 +511,23 @@ GraspResult SimRobotDriver::grasp(const Grasp& requested, const Map* map, Contex
     const int i = scene_->find(out.lifted_body);
     held_[static_cast<size_t>(i)] = true;
     world_->physics().hold(i);
+    // From now on the held object moves with the gripper in both collision
+    // models: as the robot knows it for planning, as it is for execution.
+    const double opening = out.final_opening > 1e-3 ? out.final_opening : g.width;
+    held_local_ = held_box(at_arm.T_base_grasp, opening, map);
+    auto as_object = [](const OrientedBox3& b) {
+      Pose P = Pose::Identity();
+      P.linear() = b.rotation;
+      P.translation() = b.center;
+      return robot::CollisionObject{kHeldName, P, robot::CollisionShape::box(b.extents)};
+    };
+    checker_->attach(model_->grasp_link(), as_object(*held_local_), kGripperLinks);
+    const Pose link_inv = model_->fk_grasp(arm_->joints()).inverse();
+    OrientedBox3 truth = world::part_box(scene_->bodies[static_cast<size_t>(i)], -1, world_->pose(i));
+    truth.center = link_inv * truth.center;
+    truth.rotation = link_inv.linear() * truth.rotation;
+    truth_->attach(model_->grasp_link(), as_object(truth), kGripperLinks);
+    planning_key_.reset();
     // The part the fingers touch (physics parts are named body.part).
     grasped = scene_->bodies[static_cast<size_t>(i)].parts.size() > 1 && !out.held_part.empty() ? out.held_part
                                                                                                 : out.lifted_body;

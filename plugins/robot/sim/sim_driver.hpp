@@ -59,6 +59,12 @@ class SimRobotDriver final : public RobotDriver {
   /// contact. `gripper_may_touch_objects`: the grasp simulation handles those.
   bcse::MotionResult execute(const robot::MotionResult& plan, bool gripper_may_touch_objects);
   void remember_swept(const std::vector<JointVector>& path);
+  /// What the gripper holds after a lift, as the robot knows it (in the grasp
+  /// frame `G`): the map's surface between and beyond the fingers, above the
+  /// table, with a voxel's margin; without a map, a box from the grasp width.
+  OrientedBox3 held_box(const Pose& G, double width, const Map* map) const;
+  /// The held box where the gripper is now (planning ignores its own image in the map).
+  std::optional<OrientedBox3> held_box_now() const;
   void sync_truth_scene();
   std::vector<Pose> world_poses() const;
 
@@ -96,6 +102,8 @@ class SimRobotDriver final : public RobotDriver {
   std::shared_ptr<world::History> history_;
   std::unique_ptr<SimGroundTruth> ground_truth_;
   std::vector<bool> held_;  ///< per scene body: in the gripper
+  std::optional<OrientedBox3> held_local_;  ///< what the robot knows it holds, in the grasp link's frame
+  double table_top_ = 0;                    ///< the known table's top (base z)
   double clock_ = 0;        ///< stamp of the latest frame
   std::uint64_t frames_rendered_ = 0;
 };

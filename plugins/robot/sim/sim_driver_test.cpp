@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 using namespace bcse;
@@ -323,4 +324,79 @@ TEST(RobotSimDriver, RefusalsSpeakOfTheArmAndTheMap) {
   EXPECT_FALSE(m.collision);
   EXPECT_NE(m.reason.find("occupied map space"), std::string::npos) << m.reason;
   EXPECT_EQ(m.reason.find("pillar"), std::string::npos) << m.reason;
+}
+
+// ---- the driver's door and what it holds
+
+TEST(RobotSimDriver, NonFinitePosesAndGraspsAreRefused) {
+  auto h = make_driver();
+  auto& d = driver(h);
+  const JointVector q0 = d.joints(h.context());
+  Pose nan_pose = d.model().fk_camera(q0);
+  nan_pose.translation().y() = std::nan("");
+  EXPECT_FALSE(d.reach_camera(nan_pose, nullptr, h.context()));
+  const auto m = d.move_camera(nan_pose, nullptr, h.context());
+  EXPECT_FALSE(m.ok);
+  EXPECT_NE(m.reason.find("not finite"), std::string::npos) << m.reason;
+  Pose skew = d.model().fk_camera(q0);
+  skew.linear() *= 2.0;  // not a rotation
+  EXPECT_FALSE(d.move_camera(skew, nullptr, h.context()).ok);
+  Grasp g = top_down({0.3, 0.0, 0.08}, 0.06);
+  g.T_base_grasp.translation().z() = std::numeric_limits<double>::infinity();
+  const GraspResult r = d.grasp(g, nullptr, h.context());
+  EXPECT_FALSE(r.executed);
+  EXPECT_NE(r.reason.find("not finite"), std::string::npos) << r.reason;
+  g = top_down({0.3, 0.0, 0.08}, std::nan(""));
+  EXPECT_FALSE(d.grasp(g, nullptr, h.context()).executed);
+  JointVector nan_q = q0;
+  nan_q[1] = std::nan("");
+  EXPECT_FALSE(d.move_joints({nan_q}, nullptr, h.context()).ok);
+  EXPECT_EQ(d.joints(h.context()), q0);
+}
+
+TEST(RobotSimDriver, HeldObjectIsInTheCollisionModelUntilTheEpisodeEnds) {
+  auto h = make_driver();
+  auto& d = driver(h);
+  const int i = d.world().scene().find("block");
+  const Pose T = d.world().pose(i);
+  const double yaw = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
+  // The map the robot has: the block's surface hangs below the fingertips.
+  const auto map = true_map(d);
+  const GraspResult r =
+      d.grasp(top_down({T.translation().x(), T.translation().y(), 0.04}, 0.08, yaw), &map, h.context());
+  ASSERT_TRUE(r.executed) << r.reason;
+  ASSERT_TRUE(r.lifted) << r.reason;
+  EXPECT_EQ(d.arm().checker().attached_names(), std::vector<std::string>{"held object"});
+  // Back down to where the gripper grasped: the fingers alone would fit, the
+  // block under them would go into the table. Refused, and nothing moved.
+  const JointVector q_lifted = d.joints(h.context());
+  Pose down = d.model().fk_camera(q_lifted);
+  down.translation().z() -= 0.15;  // the lift height
+  const auto refused = d.move_camera(down, nullptr, h.context());
+  EXPECT_FALSE(refused.ok);
+  EXPECT_FALSE(refused.collision) << "refused while planning, not stopped by a contact: " << refused.reason;
+  EXPECT_NE(refused.reason.find("held object collides with table"), std::string::npos) << refused.reason;
+  EXPECT_EQ(refused.reason.find("block "), std::string::npos) << "the method must not learn names: " << refused.reason;
+  EXPECT_EQ(d.joints(h.context()), q_lifted);
+  // A smaller move down stays clear and is made, the block still in the gripper.
+  Pose lower = d.model().fk_camera(q_lifted);
+  lower.translation().z() -= 0.05;
+  const auto moved = d.move_camera(lower, nullptr, h.context());
+  EXPECT_TRUE(moved.ok) << moved.reason;
+  // A second grasp while holding is refused; the next episode holds nothing.
+  EXPECT_FALSE(d.grasp(top_down({0.3, 0.0, 0.08}, 0.06), nullptr, h.context()).executed);
+  h.reset();
+  EXPECT_TRUE(d.arm().checker().attached_names().empty());
+}
+
+TEST(RobotSimDriver, HeldObjectWithoutAMapIsABoxFromTheOpening) {
+  auto h = make_driver();
+  auto& d = driver(h);
+  const int i = d.world().scene().find("block");
+  const Pose T = d.world().pose(i);
+  const double yaw = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
+  const GraspResult r =
+      d.grasp(top_down({T.translation().x(), T.translation().y(), 0.04}, 0.08, yaw), nullptr, h.context());
+  ASSERT_TRUE(r.lifted) << r.reason;
+  EXPECT_EQ(d.arm().checker().attached_names(), std::vector<std::string>{"held object"});
 }
