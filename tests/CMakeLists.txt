@@ -10,7 +10,7 @@ add_executable(framework_tests
 )
 target_link_libraries(framework_tests PRIVATE bcse_core GTest::gtest GTest::gtest_main)
 add_dependencies(framework_tests fixture_good fixture_wrong_abi fixture_wrong_fingerprint fixture_no_entry
-  fixture_duplicate fixture_throwing_register)
+  fixture_duplicate fixture_throwing_register fixture_half_bad fixture_crashing_ctor fixture_exiting_ctor)
 if(TARGET bcse)
   add_dependencies(framework_tests bcse)
 endif()
@@ -63,3 +63,18 @@ target_compile_definitions(bench_tests PRIVATE
   BCSE_BENCH_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bench"
   BCSE_BIN="${CMAKE_BINARY_DIR}/bin/bcse")
 gtest_discover_tests(bench_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+# bcse run's records under crashes, exits, signals, full disks and a second writer.
+add_executable(records_tests records_test.cpp)
+target_link_libraries(records_tests PRIVATE GTest::gtest GTest::gtest_main)
+add_dependencies(records_tests fixture_bench_hazards)
+if(TARGET bcse)
+  add_dependencies(records_tests bcse)
+endif()
+if(TARGET bcse_std)
+  add_dependencies(records_tests bcse_std)
+endif()
+target_compile_definitions(records_tests PRIVATE
+  BCSE_FIXTURE_DIR="${BCSE_FIXTURE_DIR}"
+  BCSE_BENCH_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bench"
+  BCSE_BIN="${CMAKE_BINARY_DIR}/bin/bcse")
+gtest_discover_tests(records_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

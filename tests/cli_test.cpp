@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,8 +18,10 @@ struct Result {
   std::string out;
 };
 // Runs bcse with stdout captured; stderr goes to the given file.
-Result bcse(const std::string& args, const std::string& err_file = "/dev/null") {
+// `memory_limit` (bytes, 0 = none) applies RLIMIT_AS to the command (ulimit -v).
+Result bcse(const std::string& args, const std::string& err_file = "/dev/null", std::size_t memory_limit = 0) {
   std::string cmd = std::string(BCSE_BIN) + " " + args + " 2>" + err_file;
+  if (memory_limit) cmd = "ulimit -v " + std::to_string(memory_limit >> 10) + " && " + cmd;
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf{};
@@ -107,4 +110,72 @@ TEST(Cli, SameSeedSameResultsBytes) {
   EXPECT_NE(bcse("run --seed 11 --episodes 2 --out " + b.string()).code, 2);
   EXPECT_FALSE(slurp(a / "results.json").empty());
   EXPECT_EQ(slurp(a / "results.json"), slurp(b / "results.json"));
+}
+
+TEST(Cli, NegativeSeedIsAUsageError) {
+  const fs::path kErr = err_file();
+  EXPECT_EQ(bcse("run --seed -1", kErr.string()).code, 2);
+  EXPECT_NE(slurp(kErr).find("--seed"), std::string::npos) << slurp(kErr);
+  EXPECT_EQ(bcse("run --seed 18446744073709551616").code, 2);  // 2^64
+}
+
+TEST(Cli, FifoAsAPipelineOrItsBaseIsRefusedNotWaitedOn) {
+  const fs::path dir = fs::temp_directory_path() / ("bcse-cli-fifo-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  ASSERT_EQ(mkfifo((dir / "base.yaml").c_str(), 0644), 0);
+  std::FILE* f = std::fopen((dir / "child.yaml").c_str(), "w");
+  std::fputs("bcse: 1\nextends: base.yaml\n", f);
+  std::fclose(f);
+  const fs::path kErr = err_file();
+  // Nobody writes to the FIFO: opening it would block for ever.
+  EXPECT_EQ(bcse("validate " + (dir / "child.yaml").string(), kErr.string()).code, 2);
+  EXPECT_NE(slurp(kErr).find((dir / "child.yaml").string() + ":2:10: error: extended file is not a regular file"),
+            std::string::npos)
+      << slurp(kErr);
+  EXPECT_EQ(bcse("validate " + (dir / "base.yaml").string(), kErr.string()).code, 2);
+  fs::remove_all(dir);
+}
+
+// Under a memory limit of 512 MB, the alias bomb and the huge loop budget are
+// refused (exit 2, located) instead of growing until killed.
+TEST(Cli, AliasBombAndHugeBudgetAreRefusedUnderAMemoryLimit) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: RLIMIT_AS cannot apply";
+#else
+  const fs::path kErr = err_file();
+  for (const std::string name : {"alias_bomb", "loop_budget_huge"}) {
+    const std::string file = std::string(BCSE_TEST_PIPELINES) + "/bad/" + name + ".yaml";
+    const Result r = bcse(kFixtures + "validate " + file, kErr.string(), 512u << 20);
+    EXPECT_EQ(r.code, 2) << name << ": " << slurp(kErr);
+    EXPECT_NE(slurp(kErr).find(file + ":"), std::string::npos) << slurp(kErr);
+  }
+#endif
+}
+
+// validate and plugins open each library in a child first: one whose static
+// constructor crashes or calls exit(0) is named, and the command says it failed.
+TEST(Cli, CrashingOrExitingLibraryIsNamedByValidateAndPlugins) {
+  const fs::path kErr = err_file();
+  for (const std::string lib : {"crashing_ctor", "exiting_ctor"}) {
+    const std::string dir = std::string(BCSE_FIXTURE_DIR) + "/" + lib;
+    const std::string so = dir + "/" + lib + ".so";
+    Result r = bcse("--plugin-path " + dir + " plugins", kErr.string());
+    EXPECT_EQ(r.code, 2) << lib;
+    const std::string err = slurp(kErr);
+    EXPECT_NE(err.find("error: broken plugin " + so + ": " +
+                       (lib == "crashing_ctor" ? "crashed while loading" : "called exit(0) while loading")),
+              std::string::npos)
+        << err;
+    // A pipeline naming the folder in plugin_path: validate fails, naming it, even though the file is fine.
+    const fs::path pipe = fs::temp_directory_path() / ("bcse-cli-" + lib + "-" + std::to_string(getpid()) + ".yaml");
+    std::FILE* f = std::fopen(pipe.c_str(), "w");
+    std::fprintf(f, "bcse: 1\nplugin_path: [%s]\nstages:\n  src: {plugin: fixture.source}\nprogram:\n  - call: src.emit\n"
+                    "result: {success: flag}\n", dir.c_str());
+    std::fclose(f);
+    r = bcse(kFixtures + "validate " + pipe.string(), kErr.string());
+    EXPECT_EQ(r.code, 2) << lib << ": " << slurp(kErr);
+    EXPECT_NE(slurp(kErr).find(so), std::string::npos) << slurp(kErr);
+    fs::remove(pipe);
+  }
 }

@@ -80,6 +80,34 @@ TEST(Loader, ThrowingRegistrationIsReported) {
   EXPECT_NE(e.find("registering stages threw: missing calibration table"), std::string::npos) << e;
 }
 
+TEST(Loader, ALibraryWithOneBrokenSpecRegistersNothing) {
+  Registry reg;
+  std::string e = load_error("half_bad", reg);
+  EXPECT_TRUE(e.find("declares op 'go' twice") != std::string::npos || e.find("min > max") != std::string::npos) << e;
+  EXPECT_EQ(reg.find("fixture.half_ok"), nullptr) << "the valid first stage must not stay registered";
+  EXPECT_TRUE(reg.libraries().empty());
+}
+
+TEST(Loader, SpecChecksNameDuplicateOpsAndImpossibleRanges) {
+  const StageFactory f = [] { return std::unique_ptr<Stage>(); };
+  StageSpec s{.type = "t", .description = "", .ops = {{"go", "", {}}, {"go", "", {}}}};
+  EXPECT_THROW(Registry::check_spec(s, f), std::invalid_argument);
+  s.ops.pop_back();
+  EXPECT_NO_THROW(Registry::check_spec(s, f));
+  s.params = {param_double("gain", 1.0, 2.0, 0.5, "")};
+  try {
+    Registry::check_spec(s, f);
+    ADD_FAILURE() << "min > max accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("param 'gain' has min > max"), std::string::npos) << e.what();
+  }
+  s.params = {param_int("n", 50, 0, 10, "")};
+  EXPECT_THROW(Registry::check_spec(s, f), std::invalid_argument);
+  s.params = {};
+  s.ops = {{"go", "", {out_port("x", "int", ""), out_port("x", "bool", "")}}};
+  EXPECT_THROW(Registry::check_spec(s, f), std::invalid_argument);
+}
+
 TEST(Loader, LoadPluginsScansFoldersSortedAndReportsEachFailure) {
   Registry reg;
   auto errors = load_plugins({fs::path(BCSE_FIXTURE_DIR) / "good", fs::path(BCSE_FIXTURE_DIR) / "no_entry",

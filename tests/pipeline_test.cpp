@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <unistd.h>
 
 using namespace bcse;
 namespace fs = std::filesystem;
@@ -123,4 +124,32 @@ result: {success: flag}
 )");
   Pipeline p = load_pipeline(f, registry());
   EXPECT_EQ(p.stage("sc")->resolved.get_string("file"), (f.parent_path() / "data/x.bin").string());
+}
+
+TEST(Pipeline, LongExtendsChainResolvesInLinearTime) {
+  // 3000 files, each extending the next: once quadratic in the cycle check
+  // (over a minute); now one canonical path per file. Timed in no assertion.
+  const fs::path dir = fs::temp_directory_path() / ("bcse-chain-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const int n = 3000;
+  for (int i = 0; i < n; ++i) {
+    std::ofstream f(dir / ("p" + std::to_string(i) + ".yaml"));
+    f << "bcse: 1\n";
+    if (i + 1 < n) f << "extends: p" << i + 1 << ".yaml\n";
+    else f << "stages:\n  src: {plugin: fixture.source}\nprogram:\n  - call: src.emit\nresult: {success: flag}\n";
+  }
+  const Pipeline p = parse_pipeline(dir / "p0.yaml");
+  EXPECT_EQ(p.chain.size(), static_cast<size_t>(n));
+  EXPECT_EQ(p.stages.size(), 1u);
+  fs::remove_all(dir);
+}
+
+TEST(Pipeline, FolderAsThePipelineIsALocatedError) {
+  try {
+    parse_pipeline(fs::temp_directory_path());
+    ADD_FAILURE() << "a folder was accepted";
+  } catch (const LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find(":1:1: error: pipeline file is a folder"), std::string::npos) << e.what();
+  }
 }

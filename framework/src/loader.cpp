@@ -1,6 +1,12 @@
 #include "bcse/framework/loader.hpp"
 
+#include <cerrno>
+#include <csignal>
+#include <cstring>
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -62,7 +68,13 @@ bool load_plugin(const fs::path& file, Registry& registry, PluginLoadError& erro
     error.reason = "not a BeyondCSe plugin: no symbol 'bcse_plugin_entry' (use BCSE_PLUGIN in one source file)";
     return false;
   }
-  const bcse_plugin_descriptor* d = entry();
+  const bcse_plugin_descriptor* d = nullptr;
+  try {
+    d = entry();
+  } catch (...) {
+    error.reason = "bcse_plugin_entry threw an exception";
+    return false;
+  }
   if (!d) {
     error.reason = "bcse_plugin_entry returned no descriptor";
     return false;
@@ -93,7 +105,19 @@ bool load_plugin(const fs::path& file, Registry& registry, PluginLoadError& erro
     error.reason = "registering stages threw a non-standard exception";
     return false;
   }
+  // All or nothing: every stage is checked before the first is registered.
+  std::set<std::string> staged;
   for (const auto& [spec, f] : staging.entries) {
+    try {
+      Registry::check_spec(spec, f);
+    } catch (const std::exception& e) {
+      error.reason = e.what();
+      return false;
+    }
+    if (!staged.insert(spec.type).second) {
+      error.reason = "stage type '" + spec.type + "' is registered twice by this library";
+      return false;
+    }
     if (const StageType* prev = registry.find(spec.type)) {
       std::string other = prev->library && !prev->library->path.empty() ? prev->library->path.string()
                                                                          : std::string("a statically linked library");
@@ -114,7 +138,54 @@ bool load_plugin(const fs::path& file, Registry& registry, PluginLoadError& erro
   return true;
 }
 
+std::optional<std::string> probe_plugin(const fs::path& file, int timeout_ms) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return std::nullopt;  // cannot probe: load as before
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return std::nullopt;
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    Registry scratch;
+    PluginLoadError ignored;
+    (void)load_plugin(file, scratch, ignored);  // a refusal is reported by the parent's own load
+    const char ok = 'k';
+    (void)!::write(fds[1], &ok, 1);
+    ::_exit(0);  // no exit handlers, no static destructors of the library
+  }
+  ::close(fds[1]);
+  char got = 0;
+  pollfd pfd{fds[0], POLLIN, 0};
+  const int ready = ::poll(&pfd, 1, timeout_ms);
+  const bool finished = ready > 0 && ::read(fds[0], &got, 1) == 1 && got == 'k';
+  ::close(fds[0]);
+  if (ready == 0) ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (finished) return std::nullopt;
+  if (ready == 0) return "hung while loading (killed after " + std::to_string(timeout_ms / 1000) + " s); not opened";
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    return "crashed while loading (signal " + std::to_string(sig) + ", " + ::strsignal(sig) +
+           ") in its static constructors or registration; not opened";
+  }
+  if (WIFEXITED(status)) {
+    return "called exit(" + std::to_string(WEXITSTATUS(status)) +
+           ") while loading (in its static constructors or registration); not opened";
+  }
+  return "ended abnormally while loading; not opened";
+}
+
 std::vector<PluginLoadError> load_plugins(const std::vector<fs::path>& dirs, Registry& registry) {
+  return load_plugins(dirs, registry, LoadOptions{});
+}
+
+std::vector<PluginLoadError> load_plugins(const std::vector<fs::path>& dirs, Registry& registry,
+                                          const LoadOptions& options) {
   std::vector<PluginLoadError> errors;
   for (const auto& dir : dirs) {
     std::error_code ec;
@@ -133,6 +204,12 @@ std::vector<PluginLoadError> load_plugins(const std::vector<fs::path>& dirs, Reg
         if (!lib->path.empty() && fs::weakly_canonical(lib->path, ec) == canon) known = true;
       if (known) continue;
       PluginLoadError err;
+      if (options.probe) {
+        if (auto why = probe_plugin(f, options.probe_timeout_ms)) {
+          errors.push_back({f, *why});
+          continue;
+        }
+      }
       if (!load_plugin(f, registry, err)) errors.push_back(err);
     }
   }

@@ -1,5 +1,6 @@
 // Reads pipeline files into the Pipeline structure, keeping every position.
 #include "bcse/framework/pipeline.hpp"
+#include "bcse/framework/yaml_input.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -22,6 +23,8 @@ const std::vector<std::string> kLoopKeys = {"loop", "budget", "until", "do"};
 const std::vector<std::string> kForKeys = {"for", "in", "index", "reverse", "budget", "until", "do"};
 const std::vector<std::string> kRunKeys = {"run", "in", "out"};
 const std::vector<std::string> kSubKeys = {"in", "out", "do"};
+constexpr std::size_t kMaxExtendsChain = 10000;  // files in one 'extends' chain
+constexpr std::int64_t kMaxLoopBudget = 100000;   // iterations of one loop (docs/pipelines.md)
 const char* kStepKinds = "'call', 'if', 'loop', 'for', 'set', 'run' or 'break'";
 const std::vector<std::string> kResultKeys = {"success", "cause", "record"};
 
@@ -75,6 +78,10 @@ class FileParser {
       }
     } catch (const YAML::Exception& e) {
       d_.error({file_.string(), e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
+      return doc;
+    }
+    if (auto why = yaml_input::check_nodes(root, yaml_input::kMaxPipelineNodes)) {
+      d_.error({file_.string(), 1, 1}, *why);
       return doc;
     }
     if (!root.IsMap()) {
@@ -401,6 +408,8 @@ class FileParser {
       d_.error(loc(v), "expected a whole number of iterations for 'budget'");
     } else if (b < 1) {
       d_.error(loc(v), "loop budget is " + std::to_string(b) + ", expected at least 1");
+    } else if (b > kMaxLoopBudget) {
+      d_.error(loc(v), "loop budget is " + std::to_string(b) + ", expected at most " + std::to_string(kMaxLoopBudget));
     } else {
       return b;
     }
@@ -628,11 +637,12 @@ void apply_override(Pipeline& p, const Override& o, Diagnostics& d) {
     if (Step* loop = find_loop(p, head)) {
       try {
         std::int64_t b = std::stoll(o.value);
-        if (b < 1 || std::to_string(b) != o.value) throw std::invalid_argument("");
+        if (b < 1 || b > kMaxLoopBudget || std::to_string(b) != o.value) throw std::invalid_argument("");
         loop->budget = b;
         loop->budget_loc = where;
       } catch (...) {
-        d.error(where, "expected a whole number of at least 1 for the budget of loop '" + head + "'");
+        d.error(where, "expected a whole number of at least 1 (at most " + std::to_string(kMaxLoopBudget) + ") for the budget of loop '" +
+                           head + "'");
       }
       return;
     }
@@ -693,12 +703,15 @@ Pipeline parse_chain(const fs::path& file, const std::vector<Override>& override
   std::vector<FileDoc> docs;
   fs::path current = file;
   std::optional<Loc> from;
+  std::set<fs::path> seen;  // canonical paths of the chain: linear in its length
   while (true) {
     std::error_code ec;
     fs::path canon = fs::weakly_canonical(current, ec);
-    bool cycle = false;
-    for (const auto& prev : p.chain)
-      if (fs::weakly_canonical(prev, ec) == canon) cycle = true;
+    const bool cycle = !seen.insert(canon).second;
+    if (p.chain.size() >= kMaxExtendsChain) {
+      d.error(*from, "'extends' chain longer than " + std::to_string(kMaxExtendsChain) + " files: refused");
+      break;
+    }
     if (cycle) {
       std::string chain;
       for (const auto& c : p.chain) chain += c.string() + " -> ";
@@ -710,8 +723,22 @@ Pipeline parse_chain(const fs::path& file, const std::vector<Override>& override
               from ? "extended file '" + current.string() + "' does not exist" : "pipeline file does not exist");
       break;
     }
+    std::string read;
+    const std::string* doc_text = p.chain.empty() ? text : nullptr;
+    if (!doc_text) {
+      if (auto why = yaml_input::read_text(current, yaml_input::kMaxPipelineBytes, read)) {
+        d.error(from ? *from : Loc{current.string(), 1, 1},
+                std::string(from ? "extended file " : "pipeline file ") + *why + ": " + current.string());
+        break;
+      }
+      doc_text = &read;
+    } else if (doc_text->size() > yaml_input::kMaxPipelineBytes) {
+      d.error({current.string(), 1, 1}, "pipeline text is more than " + std::to_string(yaml_input::kMaxPipelineBytes) +
+                                            " bytes: refused");
+      break;
+    }
     p.chain.push_back(current);
-    FileParser fp(current, d, p.chain.size() == 1 ? text : nullptr);
+    FileParser fp(current, d, doc_text);
     docs.push_back(fp.parse());
     if (!docs.back().extends) break;
     from = docs.back().extends->second;

@@ -304,6 +304,9 @@ RunSummary run_pipeline(const Pipeline& p, const Registry& registry, const RunOp
     } catch (const std::exception& e) {
       throw SetupError("stage '" + d.name + "' (plugin '" + d.plugin + "' from " + library_of(d) +
                        "): configure failed: " + e.what());
+    } catch (...) {
+      throw SetupError("stage '" + d.name + "' (plugin '" + d.plugin + "' from " + library_of(d) +
+                       "): configure failed: non-standard exception");
     }
     if (d.type->spec.role == "robot_driver") {
       driver = dynamic_cast<RobotDriver*>(i.stage.get());
@@ -320,6 +323,8 @@ RunSummary run_pipeline(const Pipeline& p, const Registry& registry, const RunOp
     } catch (const std::exception& e) {
       throw SetupError("robot driver '" + driver_name + "' cannot list episodes of '" +
                        (opt.scene.empty() ? std::string("its default scene") : opt.scene) + "': " + e.what());
+    } catch (...) {
+      throw SetupError("robot driver '" + driver_name + "' cannot list episodes: non-standard exception");
     }
     if (episodes.empty()) throw SetupError("robot driver '" + driver_name + "' offers no episodes");
   } else {
@@ -329,6 +334,10 @@ RunSummary run_pipeline(const Pipeline& p, const Registry& registry, const RunOp
   if (opt.select) std::erase_if(episodes, [&](const EpisodeSpec& e) { return !opt.select(e); });
   if (opt.max_episodes > 0 && static_cast<int>(episodes.size()) > opt.max_episodes) episodes.resize(opt.max_episodes);
 
+  // Records as the run goes: run.json after every episode (atomically), marked
+  // interrupted if the run never finishes; the output folder locked meanwhile.
+  std::optional<RunRecorder> recorder;
+  if (!opt.out_dir.empty()) recorder.emplace(p, opt);
   RunSummary summary;
   for (size_t k = 0; k < episodes.size(); ++k) {
     EpisodeResult r;
@@ -347,6 +356,8 @@ RunSummary run_pipeline(const Pipeline& p, const Registry& registry, const RunOp
           i.stage->reset(r.spec, *i.ctx);
         } catch (const std::exception& e) {
           throw StepFailure("reset of stage '" + n + "': " + e.what());
+        } catch (...) {
+          throw StepFailure("reset of stage '" + n + "': non-standard exception");
         }
       }
       interp.values["instruction"] = Value::make(r.spec.instruction);
@@ -364,6 +375,9 @@ RunSummary run_pipeline(const Pipeline& p, const Registry& registry, const RunOp
     } catch (const std::exception& e) {
       r.status = EpisodeResult::Status::Error;
       r.cause = e.what();
+    } catch (...) {
+      r.status = EpisodeResult::Status::Error;
+      r.cause = "non-standard exception";
     }
     r.millis = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     r.ground_truth_readers.assign(readers.method.begin(), readers.method.end());
@@ -381,9 +395,10 @@ RunSummary run_pipeline(const Pipeline& p, const Registry& registry, const RunOp
     }
     if (on_episode) on_episode(r);
     summary.episodes.push_back(std::move(r));
+    if (recorder) recorder->update(summary);
   }
   summary.results_json = results_json(p, opt, summary);
-  if (!opt.out_dir.empty()) write_run_record(p, registry, opt, summary);
+  if (recorder) recorder->finish(summary);
   return summary;
 }
 

@@ -72,7 +72,7 @@ Command add_plugins_command(CLI::App& app, PluginOptions& plugins) {
   sub->add_flag("--json", *as_json, "machine-readable output on stdout");
   return {sub, [&plugins, as_json]() {
             Registry reg;
-            bool ok = load_all(reg, plugins);
+            bool ok = load_all(reg, plugins, {}, true);
             if (*as_json) {
               json out = json::array();
               for (const auto& [name, t] : reg.types()) out.push_back(spec_json(t));

@@ -7,11 +7,22 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <iostream>
 
 namespace bcse::cli {
 
 namespace {
+/// A file name from a pipeline's name: letters, digits, '-', '_' and '.' kept,
+/// anything else (a '/', "..") replaced by '_', never hidden or empty.
+std::string safe_folder_name(const std::string& name) {
+  std::string out;
+  for (unsigned char c : name) out += std::isalnum(c) || c == '-' || c == '_' || c == '.' ? char(c) : '_';
+  while (!out.empty() && out.front() == '.') out.front() = '_';
+  if (out.size() > 100) out.resize(100);
+  return out.empty() ? std::string("run") : out;
+}
+
 const char* status_word(EpisodeResult::Status s) {
   return s == EpisodeResult::Status::Success ? "success" : s == EpisodeResult::Status::Failed ? "failed" : "error";
 }
@@ -32,7 +43,8 @@ Command add_run_command(CLI::App& app, PluginOptions& plugins) {
   sub->add_option("pipeline", o->pipeline, "pipeline file (default: the main job, pipelines/main.yaml)")
       ->check(CLI::ExistingFile);
   sub->add_option("--scene", o->scene, "scene file, scene folder or recording (default: the driver's built-in scene)");
-  sub->add_option("--seed", o->seed, "run seed; the same seed gives the same results");
+  sub->add_option("--seed", o->seed, "run seed; the same seed gives the same results")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--out", o->out, "folder for run.json and results.json (default: runs/<pipeline name>)");
   sub->add_option("--episodes", o->episodes, "run at most this many episodes")->check(CLI::NonNegativeNumber);
   sub->add_option("--set", o->sets, "override stage.param=value, loop.budget=N or PARAM=value (a pipeline param; repeatable)");
@@ -80,13 +92,12 @@ Command add_run_command(CLI::App& app, PluginOptions& plugins) {
               return int(kOk);
             }
             if (!o->query.empty()) ro.select = [q = o->query](const EpisodeSpec& e) { return e.query == q; };
-            ro.out_dir = o->out.empty() ? std::filesystem::path("runs") / (p.name.empty() ? file.stem().string() : p.name)
+            // The default folder stays inside runs/ whatever the pipeline's name says.
+            ro.out_dir = o->out.empty() ? std::filesystem::path("runs") /
+                                              safe_folder_name(p.name.empty() ? file.stem().string() : p.name)
                                         : std::filesystem::path(o->out);
+            ro.guard_process = true;
             RunSummary s;
-            // The folder describes this run only: earlier lines go.
-            std::filesystem::create_directories(ro.out_dir);
-            std::filesystem::remove(ro.out_dir / "episodes.jsonl");
-            std::filesystem::remove(ro.out_dir / "timings.jsonl");
             try {
               // One line per finished episode, as bcse bench writes them.
               s = run_pipeline(p, reg, ro, [&](const EpisodeResult& r) {

@@ -23,7 +23,7 @@ Command add_validate_command(CLI::App& app, PluginOptions& plugins) {
             std::vector<Override> overrides;
             if (!parse_overrides(o->sets, overrides)) return int(kInputError);
             Registry reg;
-            bool plugins_ok = load_all(reg, plugins);
+            bool plugins_ok = load_all(reg, plugins, {}, true);
             bool all_ok = plugins_ok;
             for (const auto& f : o->files) {
               try {
@@ -33,7 +33,7 @@ Command add_validate_command(CLI::App& app, PluginOptions& plugins) {
                   continue;
                 }
                 Pipeline p = parse_pipeline(f, overrides);
-                if (!p.plugin_path.empty() && !load_all(reg, {}, p.plugin_path)) all_ok = false;
+                if (!p.plugin_path.empty() && !load_all(reg, {}, p.plugin_path, true)) all_ok = false;
                 validate_pipeline(p, reg);
                 if (o->print) std::cout << to_yaml(p);
                 std::cerr << f << ": ok\n";

@@ -5,11 +5,11 @@
 namespace bcse::cli {
 namespace fs = std::filesystem;
 
-bool load_all(Registry& reg, const PluginOptions& opts, const std::vector<fs::path>& extra) {
+bool load_all(Registry& reg, const PluginOptions& opts, const std::vector<fs::path>& extra, bool probe) {
   std::vector<fs::path> dirs = default_plugin_path();
   for (const auto& d : opts.dirs) dirs.emplace_back(d);
   for (const auto& d : extra) dirs.push_back(d);
-  auto errors = load_plugins(dirs, reg);
+  auto errors = load_plugins(dirs, reg, LoadOptions{.probe = probe});
   for (const auto& e : errors) std::cerr << "error: broken plugin " << e.str() << "\n";
   return errors.empty();
 }

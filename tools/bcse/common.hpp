@@ -19,7 +19,10 @@ struct PluginOptions {
 
 /// Loads plugins from the default path plus `extra`; prints every broken plugin
 /// (path and reason) to stderr. Returns false if any plugin failed.
-bool load_all(Registry& reg, const PluginOptions& opts, const std::vector<std::filesystem::path>& extra = {});
+/// `probe`: open each library in a child process first (validate, plugins), so a
+/// library that crashes, exits or hangs while loading is named, not fatal.
+bool load_all(Registry& reg, const PluginOptions& opts, const std::vector<std::filesystem::path>& extra = {},
+              bool probe = false);
 
 /// `--set key=value` strings to overrides; prints the bad ones and returns false.
 bool parse_overrides(const std::vector<std::string>& sets, std::vector<Override>& out);

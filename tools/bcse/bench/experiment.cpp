@@ -1,5 +1,7 @@
 #include "experiment.hpp"
 
+#include "bcse/framework/yaml_input.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -36,8 +38,11 @@ std::vector<std::pair<std::string, Loc>> string_list(const fs::path& file, const
 }  // namespace
 
 bool is_experiment_file(const fs::path& file) {
+  std::string text;
+  if (yaml_input::read_text(file, yaml_input::kMaxPipelineBytes, text)) return false;  // the pipeline loader says why
   try {
-    YAML::Node root = YAML::LoadFile(file.string());
+    YAML::Node root = YAML::Load(text);
+    if (yaml_input::check_nodes(root, yaml_input::kMaxPipelineNodes)) return false;
     return root.IsMap() && root["pipelines"] && !root["stages"];
   } catch (const YAML::Exception&) {
     return false;
@@ -51,14 +56,18 @@ Experiment parse_experiment(const fs::path& file) {
   const fs::path base = fs::absolute(file).parent_path();
   YAML::Node root;
   try {
-    std::ifstream in(file);
-    if (!in) {
-      d.error({file.string(), 0, 0}, "cannot read experiment file");
+    std::string text;
+    if (auto why = yaml_input::read_text(file, yaml_input::kMaxPipelineBytes, text)) {
+      d.error({file.string(), 1, 1}, "experiment file " + *why);
       throw LoadError(d);
     }
-    root = YAML::Load(in);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& ex) {
     d.error({file.string(), ex.mark.line + 1, ex.mark.column + 1}, "invalid YAML: " + ex.msg);
+    throw LoadError(d);
+  }
+  if (auto why = yaml_input::check_nodes(root, yaml_input::kMaxPipelineNodes)) {
+    d.error({file.string(), 1, 1}, *why);
     throw LoadError(d);
   }
   if (!root.IsMap()) {

@@ -4,6 +4,7 @@
 #include "bcse/framework/registry.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,5 +31,20 @@ bool load_plugin(const std::filesystem::path& file, Registry& registry, PluginLo
 /// Folders that do not exist are skipped; a library already loaded is not
 /// loaded twice. Returns the failures.
 std::vector<PluginLoadError> load_plugins(const std::vector<std::filesystem::path>& dirs, Registry& registry);
+
+/// Opening a library runs its code (static constructors, then the entry and
+/// the registration). With `probe`, each library is first opened in a child
+/// process (as GStreamer's plugin scanner does): one that crashes, calls exit()
+/// or hangs there is reported by name and never opened in this process.
+struct LoadOptions {
+  bool probe = false;
+  int probe_timeout_ms = 20000;
+};
+std::vector<PluginLoadError> load_plugins(const std::vector<std::filesystem::path>& dirs, Registry& registry,
+                                          const LoadOptions& options);
+
+/// Opens `file` in a forked child up to its registration; why the child did
+/// not finish ("crashed ...", "called exit(0) ...", "hung ..."), or nothing.
+std::optional<std::string> probe_plugin(const std::filesystem::path& file, int timeout_ms = 20000);
 
 }  // namespace bcse

@@ -29,6 +29,10 @@ class Registry : public Registrar {
   void begin_library(PluginLibrary lib);
   void end_library();
   void add_stage(StageSpec spec, StageFactory factory) override;
+  /// The checks add_stage makes of a spec on its own (a type name, a factory,
+  /// ops, each op and param named once, each port once per op, min <= max, a
+  /// default within range); throws std::invalid_argument naming the problem.
+  static void check_spec(const StageSpec& spec, const StageFactory& factory);
 
   const StageType* find(const std::string& type) const;
   std::vector<std::string> type_names() const;

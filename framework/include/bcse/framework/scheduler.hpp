@@ -20,7 +20,14 @@ struct RunOptions {
   int trial = 0;                    ///< trial number, part of every episode's seed (episode_seed)
   /// Keeps only the episodes it accepts (applied before max_episodes); unset = all.
   std::function<bool(const EpisodeSpec&)> select{};
+  /// For a process that runs one pipeline (the CLI): a fatal signal (SIGSEGV,
+  /// SIGABRT, SIGTERM, SIGINT, ...) or exit() while the run is on leaves
+  /// run.json marked "interrupted"; exit() then ends with kRunInterruptedExit.
+  bool guard_process = false;
 };
+
+/// Exit status of a process whose run was cut short by a stage calling exit().
+constexpr int kRunInterruptedExit = 3;
 
 struct StepRecord {
   std::string path, stage, op;

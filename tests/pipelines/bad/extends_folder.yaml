@@ -1,0 +1,4 @@
+bcse: 1
+extends: .
+stages:
+  src: {plugin: fixture.source}
