@@ -194,7 +194,7 @@ TEST(Records, RunJsonAsAFolderIsAnError) {
 TEST(Records, SecondWriterOnTheSameFolderIsRefused) {
   Tmp t("lock");
   const fs::path out = t.dir / "out";
-  const std::string cmd = std::string(BCSE_BIN) + " " + kPlugins + "run " + t.pipeline("sleep_ms: 300").string() +
+  const std::string cmd = std::string(BCSE_BIN) + " " + kPlugins + "run " + t.pipeline("sleep_ms: 1000").string() +
                           kScenes + "--out " + out.string() + " >/dev/null 2>&1";
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
