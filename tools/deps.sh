@@ -25,18 +25,5 @@ PKGS=(
 # clang only for the fuzz target; optional elsewhere but installed in CI so the fuzzer runs
 if [[ "${BCSE_WITH_CLANG:-1}" == 1 ]]; then PKGS+=(clang libclang-rt-14-dev); fi
 
-missing=()
-for p in "${PKGS[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-[[ ${#missing[@]} -eq 0 ]] && exit 0
-
-SUDO=""
-if [[ $(id -u) -ne 0 ]]; then
-  command -v sudo >/dev/null || { echo "deps.sh: need root or sudo to install: ${missing[*]}" >&2; exit 2; }
-  SUDO=sudo
-fi
-echo "deps.sh: installing ${missing[*]}" >&2
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+source "$(dirname "${BASH_SOURCE[0]}")/lib/apt_install.sh"
+apt_install_missing deps.sh "${PKGS[@]}"

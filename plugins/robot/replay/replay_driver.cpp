@@ -70,21 +70,4 @@ RgbdFrame ReplayRobotDriver::observe(Context&) {
   return *r.video.frames.at(cursor_);
 }
 
-std::string ReplayRobotDriver::refusal(const char* command, const Context& ctx) const {
-  return "robot_driver.replay '" + ctx.instance_name() + "' refuses " + command +
-         ": it serves recorded frames and cannot move a robot";
-}
-
-std::optional<JointVector> ReplayRobotDriver::reach_camera(const Pose&, const Map*, Context&) { return std::nullopt; }
-
-MotionResult ReplayRobotDriver::move_camera(const Pose&, const Map*, Context& ctx) { return {false, refusal("move_camera", ctx)}; }
-
-MotionResult ReplayRobotDriver::move_joints(const std::vector<JointVector>&, const Map*, Context& ctx) {
-  return {false, refusal("move_joints", ctx)};
-}
-
-GraspResult ReplayRobotDriver::grasp(const Grasp&, const Map*, Context& ctx) { return {false, false, refusal("grasp", ctx)}; }
-
-JointVector ReplayRobotDriver::joints(Context&) { return {}; }
-
 }  // namespace bcse::robot_replay

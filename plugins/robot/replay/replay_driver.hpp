@@ -3,7 +3,7 @@
 // driver, because a recording cannot move.
 #pragma once
 
-#include <bcse/roles/robot_driver.hpp>
+#include "../common/immobile_driver.hpp"
 #include <bcse/world/replay.hpp>
 
 #include <memory>
@@ -11,8 +11,9 @@
 
 namespace bcse::robot_replay {
 
-class ReplayRobotDriver final : public RobotDriver {
+class ReplayRobotDriver final : public robot_common::ImmobileRobotDriver {
  public:
+  ReplayRobotDriver() : ImmobileRobotDriver("robot_driver.replay", "it serves recorded frames and cannot move a robot") {}
   static StageSpec spec();
 
   void configure(const Params& params, Context& ctx) override;
@@ -21,15 +22,9 @@ class ReplayRobotDriver final : public RobotDriver {
   std::vector<EpisodeSpec> episodes(const std::string& scene, Context& ctx) override;
   Video history(Context& ctx) override;
   RgbdFrame observe(Context& ctx) override;
-  std::optional<JointVector> reach_camera(const Pose& T_base_camera, const Map* map, Context& ctx) override;
-  MotionResult move_camera(const Pose& T_base_camera, const Map* map, Context& ctx) override;
-  MotionResult move_joints(const std::vector<JointVector>& path, const Map* map, Context& ctx) override;
-  GraspResult grasp(const Grasp& grasp, const Map* map, Context& ctx) override;
-  JointVector joints(Context& ctx) override;
 
  private:
   const world::ReplayRecording& load(const std::string& folder);
-  std::string refusal(const char* command, const Context& ctx) const;
 
   std::string default_recording_;
   std::string instruction_;

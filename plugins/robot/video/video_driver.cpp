@@ -110,15 +110,4 @@ RgbdFrame VideoRobotDriver::observe(Context&) {
   return *video_->frames.back();
 }
 
-std::string VideoRobotDriver::refusal(const char* command, const Context& ctx) const {
-  return "robot_driver.video '" + ctx.instance_name() + "' refuses " + command + ": a plain video cannot move a robot";
-}
-std::optional<JointVector> VideoRobotDriver::reach_camera(const Pose&, const Map*, Context&) { return std::nullopt; }
-MotionResult VideoRobotDriver::move_camera(const Pose&, const Map*, Context& ctx) { return {false, refusal("move_camera", ctx)}; }
-MotionResult VideoRobotDriver::move_joints(const std::vector<JointVector>&, const Map*, Context& ctx) {
-  return {false, refusal("move_joints", ctx)};
-}
-GraspResult VideoRobotDriver::grasp(const Grasp&, const Map*, Context& ctx) { return {false, false, refusal("grasp", ctx)}; }
-JointVector VideoRobotDriver::joints(Context&) { return {}; }
-
 }  // namespace bcse::robot_video

@@ -4,7 +4,7 @@
 // video, observe() is its last frame, and every motion or grasp is refused.
 #pragma once
 
-#include <bcse/roles/robot_driver.hpp>
+#include "../common/immobile_driver.hpp"
 
 #include <memory>
 
@@ -14,22 +14,17 @@ namespace bcse::robot_video {
 /// pixels on the longer side (0: as recorded). Throws naming the file.
 Video read_video(const std::string& path, double folder_fps, int max_side);
 
-class VideoRobotDriver final : public RobotDriver {
+class VideoRobotDriver final : public robot_common::ImmobileRobotDriver {
  public:
+  VideoRobotDriver() : ImmobileRobotDriver("robot_driver.video", "a plain video cannot move a robot") {}
   static StageSpec spec();
   void configure(const Params& params, Context& ctx) override;
   void reset(const EpisodeSpec& episode, Context& ctx) override;
   std::vector<EpisodeSpec> episodes(const std::string& scene, Context& ctx) override;
   Video history(Context& ctx) override;
   RgbdFrame observe(Context& ctx) override;
-  std::optional<JointVector> reach_camera(const Pose& T_base_camera, const Map* map, Context& ctx) override;
-  MotionResult move_camera(const Pose& T_base_camera, const Map* map, Context& ctx) override;
-  MotionResult move_joints(const std::vector<JointVector>& path, const Map* map, Context& ctx) override;
-  GraspResult grasp(const Grasp& grasp, const Map* map, Context& ctx) override;
-  JointVector joints(Context& ctx) override;
 
  private:
-  std::string refusal(const char* command, const Context& ctx) const;
   std::string path_, instruction_, loaded_;
   double fps_ = 15;
   int max_side_ = 0;
