@@ -26,7 +26,9 @@ set(BCSE_COMPONENTS "framework;world;robot;plugins;tools" CACHE STRING "Parts to
 add_compile_options(-Wall -Wextra)
 if(BCSE_SANITIZE OR BCSE_FUZZ)
   # Fuzz builds sanitize everything they link, so a bug found is a report, not luck.
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 -g1 (after the build type's -O2 -g, so they win): sanitized code compiles
+  # in about half the time of -O2 -g, and line tables still give located stack traces.
+  add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -14,7 +14,8 @@ stamp "packages"
 bash tools/deps.sh
 
 stamp "build (build/)"
-bash tools/build.sh build
+# Line tables only (-g1): CI needs located traces, not full debug info, and -g1 compiles faster.
+bash tools/build.sh build -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
 
 stamp "sanitizer build (build-asan/)"
 bash tools/build.sh build-asan -DBCSE_SANITIZE=ON -DBCSE_BUILD_BENCHMARKS=OFF
