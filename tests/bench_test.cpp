@@ -120,8 +120,9 @@ TEST(Bench, TwoShardsMergedEqualTheUnshardedRun) {
 }
 
 TEST(Bench, CrashingAndHangingEpisodesAreRecordedAndTheRestFinish) {
+  // --timeout 20: a sound episode under the sanitizers on a loaded 2-core machine takes seconds.
   const fs::path out = fresh("hazard");
-  Result r = bcse("bench " + kDir + "/small.yaml --pipelines " + kDir + "/search_a.yaml --trials 1 --timeout 2 --jobs 2 " +
+  Result r = bcse("bench " + kDir + "/small.yaml --pipelines " + kDir + "/search_a.yaml --trials 1 --timeout 20 --jobs 2 " +
                   "--out " + out.string());
   ASSERT_EQ(r.code, 0) << r.out;  // no hazard set: the baseline for the next run
   const fs::path bad = fresh("hazard-bad");
@@ -129,7 +130,7 @@ TEST(Bench, CrashingAndHangingEpisodesAreRecordedAndTheRestFinish) {
   fs::create_directories(bad);
   std::ofstream(bad.string() + ".yaml") << "bcse: 1\nextends: " << kDir << "/search_a.yaml\nname: search_a\n"
                                         << "stages:\n  hazard:\n    params: {crash_query: q2, hang_query: q3}\n";
-  Result h = bcse("bench --pipelines " + bad.string() + ".yaml --scenes " + kDir + "/scenes --trials 1 --timeout 2 " +
+  Result h = bcse("bench --pipelines " + bad.string() + ".yaml --scenes " + kDir + "/scenes --trials 1 --timeout 20 " +
                   "--jobs 2 --seed 5 --out " + (bad / "out").string());
   EXPECT_EQ(h.code, 1) << h.out;  // an episode errored; the bench still finished
   auto base = lines_of(out / "episodes.jsonl");
@@ -143,7 +144,7 @@ TEST(Bench, CrashingAndHangingEpisodesAreRecordedAndTheRestFinish) {
   EXPECT_TRUE(cause == "crashed: SIGSEGV (Segmentation fault)" || cause == "crashed: SIGABRT (Aborted)") << cause;
   EXPECT_TRUE(eps[1]["results"]["views"].is_null());
   EXPECT_EQ(eps[2]["query"], "q3");
-  EXPECT_EQ(eps[2]["cause"], "timed out after 2 s (episode process killed)");
+  EXPECT_EQ(eps[2]["cause"], "timed out after 20 s (episode process killed)");
   // The others are intact: the same lines as without the hazard.
   EXPECT_EQ(eps[0], base[0]);
   EXPECT_EQ(eps[3], base[3]);
@@ -166,7 +167,8 @@ TEST(Bench, ResumeAfterAKillRepeatsNoEpisodeAndLeavesNoPartialLine) {
     _exit(127);
   }
   const fs::path file = out / "episodes.jsonl";
-  for (int i = 0; i < 200 && lines_of(file).size() < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  // Up to a minute: a sanitizer build on a loaded machine starts episodes slowly.
+  for (int i = 0; i < 2400 && lines_of(file).size() < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
   kill(pid, SIGKILL);
   waitpid(pid, nullptr, 0);
   const size_t before = lines_of(file).size();
