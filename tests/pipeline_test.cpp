@@ -1,6 +1,7 @@
 // Parsing, extends, overrides and the resolved form of pipelines.
 #include "bcse/framework/loader.hpp"
 #include "bcse/framework/pipeline.hpp"
+#include "temp_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,10 +22,7 @@ Registry& registry() {
 fs::path good(const std::string& n) { return fs::path(BCSE_TEST_PIPELINES) / "good" / n; }
 
 fs::path write_temp(const std::string& name, const std::string& text) {
-  fs::path dir = fs::temp_directory_path() / "bcse-pipeline-test";
-  fs::create_directories(dir);
-  std::ofstream(dir / name) << text;
-  return dir / name;
+  return bcse::test::write_temp("bcse-pipeline-test", name, text);
 }
 }  // namespace
 

@@ -2,6 +2,7 @@
 // sub-programs, their records, and the resolved YAML of each.
 #include "bcse/framework/loader.hpp"
 #include "bcse/framework/scheduler.hpp"
+#include "temp_files.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -49,10 +50,7 @@ Registry& registry() {
 }
 
 fs::path write_temp(const std::string& name, const std::string& text) {
-  fs::path dir = fs::temp_directory_path() / "bcse-program-test";
-  fs::create_directories(dir);
-  std::ofstream(dir / name) << text;
-  return dir / name;
+  return bcse::test::write_temp("bcse-program-test", name, text);
 }
 
 EpisodeResult run_text(const std::string& name, const std::string& text, std::uint64_t seed = 0) {

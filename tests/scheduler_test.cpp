@@ -4,6 +4,7 @@
 #include "bcse/framework/scheduler.hpp"
 #include "bcse/ground_truth.hpp"
 #include "bcse/roles/robot_driver.hpp"
+#include "temp_files.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -102,10 +103,7 @@ Registry& registry() {
 }
 
 fs::path write_temp(const std::string& name, const std::string& text) {
-  fs::path dir = fs::temp_directory_path() / "bcse-scheduler-test";
-  fs::create_directories(dir);
-  std::ofstream(dir / name) << text;
-  return dir / name;
+  return bcse::test::write_temp("bcse-scheduler-test", name, text);
 }
 
 const char* kDriverPipeline = R"(bcse: 1
