@@ -1,9 +1,10 @@
-# Built-in demo scene: a person moves a mug, slides the flower, puts the pear into the basket and
-# covers a ball with a cup. Every query target lies within reach of the arm (base at the origin):
+# Built-in demo scene: a person moves a mug, puts the pear into the basket, slides the flower,
+# carries a block behind the wall (hidden from the camera: the search has to find it) and covers a
+# ball with a cup. Every query target lies within reach of the arm (base at the origin):
 # top-down grasps with pre-grasp and lift reach about 0.5 m; the camera pose is one the arm holds
 # (bcse scene check --reach scenes/default.yaml).
 name: default
-description: demo tabletop with a mug, a cup, a pear, a flower, a ball, a basket and a wall
+description: demo tabletop with a mug, a cup, a pear, a flower, a ball, a block, a basket and a wall
 seed: 1
 fps: 15
 table:
@@ -25,8 +26,8 @@ occluders:
     material: {color: [150, 110, 60], color2: [110, 75, 40], texture: checker, scale: 0.015}
   - name: wall
     type: wall
-    size: [0.02, 0.24, 0.16]
-    position: [0.54, -0.12]
+    size: [0.02, 0.16, 0.2]
+    position: [0.32, -0.12]
     material: {color: [210, 210, 200], color2: [160, 160, 150], texture: noise, scale: 0.03}
 objects:
   - name: red_mug
@@ -34,7 +35,7 @@ objects:
     radius: 0.04
     height: 0.09
     thickness: 0.006
-    position: [0.33, 0.14]
+    position: [0.22, 0.24]
     yaw: -90
     mass: 0.3
     friction: 0.8
@@ -50,20 +51,27 @@ objects:
   - name: pear
     type: mesh
     file: meshes/pear.obj
-    position: [0.43, 0.07]
+    position: [0.26, 0.08]
     mass: 0.18
     material: {color: [190, 200, 60], color2: [120, 140, 30], texture: noise, scale: 0.01}
   - name: ball
     type: sphere
     radius: 0.028
-    position: [0.40, -0.18]
+    position: [0.25, -0.2]
     mass: 0.1
     material: {color: [240, 150, 30], color2: [120, 60, 10], texture: checker, scale: 0.012}
+  - name: green_block
+    type: box
+    size: [0.05, 0.05, 0.05]
+    position: [0.2, -0.32]
+    yaw: 20
+    mass: 0.12
+    material: {color: [40, 160, 60], color2: [120, 180, 130], texture: checker, scale: 0.015}
   - name: flower
     type: flower
     length: 0.2
     radius: 0.025
-    position: [0.46, -0.12]
+    position: [0.46, 0.0]
     yaw: 90
     mass: 0.05
     material: {color: [230, 80, 170], color2: [250, 220, 240], texture: dots, scale: 0.008}
@@ -71,6 +79,7 @@ events:
   - {action: pick_and_place, object: red_mug, to: [0.38, 0.2]}
   - {action: put_into, object: pear, other: basket}
   - {action: move, object: flower, to: [0.32, 0.02], yaw: -90}
+  - {action: pick_and_place, object: green_block, to: [0.425, -0.12]}
   - {action: cover, object: blue_cup, other: ball}
 queries:
   - id: q_handle
@@ -81,7 +90,11 @@ queries:
     instruction: "the cup that covers the ball"
     target: blue_cup
     expect: visible
-  - id: q_stem
-    instruction: "the stem of the flower that was slid across the table"
-    target: flower.stem
+  - id: q_blossom
+    instruction: "the blossom of the flower that was slid across the table"
+    target: flower.blossom
     expect: visible
+  - id: q_block
+    instruction: "pick up the block that was moved last"
+    target: green_block
+    expect: hidden

@@ -44,7 +44,7 @@ TEST(History, FramesAtTheSceneRateWithGroundTruthBeside) {
     ASSERT_EQ(h.video.frames[i]->color.width, 640);
     ASSERT_FALSE(h.truth[i].instance.empty());
   }
-  ASSERT_EQ(h.events.size(), 4u);
+  ASSERT_EQ(h.events.size(), 5u);
   for (std::size_t e = 0; e < h.events.size(); ++e) {
     EXPECT_EQ(h.events[e].action, p.scene->events[e].action);
     EXPECT_LT(h.events[e].t_start, h.events[e].t_end);

@@ -42,9 +42,10 @@ TEST(SceneLoader, DefaultSceneLoads) {
   EXPECT_GE(mug.part_index("handle"), 0);
   EXPECT_NEAR(mug.mass, 0.3, 1e-12);
   EXPECT_EQ(s.bodies[0].kind, BodyKind::Table);
-  EXPECT_EQ(s.events.size(), 4u);
+  EXPECT_EQ(s.events.size(), 5u);
   EXPECT_EQ(s.events[1].action, "put_into");
-  EXPECT_EQ(s.queries.size(), 3u);  // handle, cup, stem
+  EXPECT_EQ(s.queries.size(), 4u);  // handle, cup, blossom, the hidden block
+  EXPECT_FALSE(s.queries[3].expect_visible.value_or(true));
   EXPECT_EQ(s.queries[0].target_part, "handle");
   // The pear mesh came in through assimp.
   const Body& pear = s.bodies[s.find("pear")];
