@@ -36,12 +36,6 @@ class ShippedSceneReach : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedSceneReach, EveryQueryIsSolvableByTheArm) {
   const fs::path path = fs::path(BCSE_SCENES_DIR) / GetParam();
-  // Known failures, open in issue 7: generated before the shared shape bridge
-  // (world::solids) changed the cups' staves, these two lost their only feasible
-  // grasp (default q_stem: the finger meets link2; occluded_10: link2 meets the
-  // white mug). They need regenerating with `bcse scene generate`.
-  if (GetParam() == "default.yaml" || GetParam() == "occluded/occluded_10.yaml")
-    GTEST_SKIP() << GetParam() << ": KNOWN FAILURE (no feasible grasp since the shape bridge), regenerate it";
   // heavy_occlusion scenes get the plain check too: the roofless design (an open top keeps the
   // top-down grasp) does not meet the --heavy criteria yet (world/README.md has the figures).
   reach::ReachOptions o;
