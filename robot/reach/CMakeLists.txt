@@ -20,8 +20,11 @@ endif()
 
 if(BCSE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(bench_reach bench/bench_reach.cpp)  # the conversion comes from bcse_reach
+  # The episode reset is the sim driver's own: its sources compiled in (as scene_conversion.cpp is
+  # in bcse_reach), since its plugin's object library is defined after this folder.
+  add_executable(bench_reach bench/bench_reach.cpp ${BCSE_SCENE_CONVERSION_DIR}/sim_driver.cpp
+                             ${BCSE_SCENE_CONVERSION_DIR}/sim_ground_truth.cpp)
   target_include_directories(bench_reach PRIVATE ${BCSE_SCENE_CONVERSION_DIR})
-  target_link_libraries(bench_reach PRIVATE bcse_reach bcse_robot bcse_world benchmark::benchmark)
+  target_link_libraries(bench_reach PRIVATE bcse_reach bcse_core bcse_robot bcse_world benchmark::benchmark)
   target_compile_definitions(bench_reach PRIVATE BCSE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 endif()

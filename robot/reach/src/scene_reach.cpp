@@ -258,15 +258,22 @@ SceneReach check_scene_reach(const std::filesystem::path& file, const ReachOptio
       if (o.hemisphere_views > 0) {
         // Fibonacci points, uniform by area over the hemisphere above the table around the target
         // (10-85 deg up, radius 0.4 m); of the reachable ones, `hemisphere_views` spread evenly.
+        // The arm reaches only the robot's side of a target (about a sixth of the points), so the
+        // point count grows until that many are reachable.
         const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
-        const int n = 4 * o.hemisphere_views;
         const double z0 = std::sin(10 * kDeg), z1 = std::sin(85 * kDeg);
         std::vector<Pose> reachable;
-        for (int i = 0; i < n; ++i) {
-          const double z = z0 + (z1 - z0) * (i + 0.5) / n, rho = std::sqrt(1 - z * z), az = golden * i;
-          const Pose T = robot::camera_look_at(t.box.center + 0.4 * Vec3(rho * std::cos(az), rho * std::sin(az), z),
-                                               t.box.center);
-          if (arm.model->ik_camera(T, obs.q, quick).ok && safe.plan_camera_to(T).ok) reachable.push_back(T);
+        for (int n = 4 * o.hemisphere_views, round = 0; round < 3; ++round) {
+          reachable.clear();
+          for (int i = 0; i < n; ++i) {
+            const double z = z0 + (z1 - z0) * (i + 0.5) / n, rho = std::sqrt(1 - z * z), az = golden * i;
+            const Pose T = robot::camera_look_at(t.box.center + 0.4 * Vec3(rho * std::cos(az), rho * std::sin(az), z),
+                                                 t.box.center);
+            if (arm.model->ik_camera(T, obs.q, quick).ok && safe.plan_camera_to(T).ok) reachable.push_back(T);
+          }
+          if (static_cast<int>(reachable.size()) >= o.hemisphere_views) break;
+          n = static_cast<int>(std::ceil(1.15 * n * o.hemisphere_views / std::max<double>(1.0, reachable.size())));
+          n = std::min(n, 40 * o.hemisphere_views);
         }
         const std::size_t m = std::min<std::size_t>(reachable.size(), static_cast<std::size_t>(o.hemisphere_views));
         for (std::size_t k = 0; k < m; ++k) {

@@ -36,8 +36,7 @@ class ShippedSceneReach : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedSceneReach, EveryQueryIsSolvableByTheArm) {
   const fs::path path = fs::path(BCSE_SCENES_DIR) / GetParam();
-  // heavy_occlusion scenes get the plain check too: the roofless design (an open top keeps the
-  // top-down grasp) does not meet the --heavy criteria yet (world/README.md has the figures).
+  // heavy_occlusion scenes get the plain check here; the heavy criteria are the disabled test below.
   reach::ReachOptions o;
   const reach::SceneReach r = reach::check_scene_reach(path, o);
   std::cout << reach::format_reach(r);
@@ -66,6 +65,28 @@ INSTANTIATE_TEST_SUITE_P(All, ShippedSceneReach, ::testing::ValuesIn(shipped_sce
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;
                          });
+
+// KNOWN FAILURE, open in issue 7: the shipped heavy_occlusion scenes keep an open top (the top
+// grasp), so a top view sees the target and most reachable hemisphere views show it (world/README.md
+// has the figures and why the side-grasp designs tried failed). Run with
+// --gtest_also_run_disabled_tests; this is the check `bcse scene check --reach --heavy` makes.
+TEST(SceneReach, DISABLED_HeavyOcclusionScenesMeetTheHeavyCriteria) {
+  for (const auto& f : shipped_scenes()) {
+    if (f.rfind("heavy_occlusion/", 0) != 0) continue;
+    reach::ReachOptions o;
+    o.heavy = true;
+    o.hemisphere_views = 100;
+    const reach::SceneReach r = reach::check_scene_reach(fs::path(BCSE_SCENES_DIR) / f, o);
+    std::cout << reach::format_reach(r);
+    for (const auto& q : r.queries) {
+      SCOPED_TRACE(f + " " + q.id);
+      EXPECT_EQ(q.top_view_pixels, 0u);
+      EXPECT_EQ(q.hemisphere_reachable, 100);
+      EXPECT_LE(q.hemisphere_showing, 20);
+      EXPECT_TRUE(q.ok());
+    }
+  }
+}
 
 TEST(SceneReach, AnUnreachableObservationPoseIsAnError) {
   // The old scenes' camera, 0.12 m in front of the base at 0.52 m: out of the arm's reach.
