@@ -45,7 +45,7 @@ objects:
     radius: 0.045
     height: 0.1
     thickness: 0.005
-    position: [0.28, -0.08]
+    position: [0.22, -0.06]
     mass: 0.2
     material: {color: [40, 70, 200], color2: [230, 230, 250], texture: stripes, scale: 0.02}
   - name: pear

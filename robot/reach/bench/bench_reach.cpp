@@ -1,15 +1,14 @@
-// Episode reset as robot_driver.sim does it (load, settle, observation pose by IK with the
-// collision check, the history video rendered from it), and the scene solvability check.
-#include <bcse/reach/scene_reach.hpp>
-#include <bcse/robot/collision_checker.hpp>
-#include <bcse/robot/observation_pose.hpp>
-#include <bcse/world/world.hpp>
+// Episode reset as `bcse run` does it: robot_driver.sim's reset with its default params (load,
+// settle, the observation pose by IK with the collision check, the history video rendered with
+// the sensor model, the ground-truth door), and the scene solvability check.
+#include "sim_driver.hpp"
 
-#include "scene_conversion.hpp"
+#include <bcse/reach/scene_reach.hpp>
+#include <bcse/testing.hpp>
 
 #include <benchmark/benchmark.h>
 
-#include <stdexcept>
+#include <ctime>
 
 using namespace bcse;
 
@@ -20,24 +19,21 @@ const char* kScenes[] = {"default.yaml", "visible/visible_1.yaml", "occluded/occ
 
 void BM_EpisodeReset(benchmark::State& state) {
   const std::string file = std::string(BCSE_SCENES_DIR) + "/" + kScenes[state.range(0)];
-  const auto model = robot::RobotModel::load(robot::default_robot_urdf());
-  robot::CollisionCheckerOptions co;
-  co.padding = 0.005;
-  robot::CollisionChecker checker(model, co);
+  auto h = testing::StageHarness::of<robot_sim::SimRobotDriver>({{"scene", file}});
+  auto& d = static_cast<robot_sim::SimRobotDriver&>(h.stage());
+  EpisodeSpec e = d.episodes("", h.context()).front();
   std::size_t frames = 0;
+  const std::clock_t cpu0 = std::clock();  // the process's CPU time, every thread (the renderer's pool)
   for (auto _ : state) {
-    const world::Scene scene = world::load_scene(file);
-    world::World w(scene);
-    checker.set_scene(robot_sim::collision_scene(scene, w.poses()));
-    const auto obs = robot::reach_observation_pose(*model, scene.T_base_camera, robot::observation_home(),
-                                                   [&](const JointVector& q) { return checker.check_configuration(q).ok; });
-    if (!obs.ok) throw std::runtime_error(obs.reason);
-    world::HistoryOptions h;  // as the driver: video with depth noise and holes
-    const world::History history = w.play_history(h);
-    frames = history.video.frames.size();
-    benchmark::DoNotOptimize(history.video.frames.data());
+    e.seed += 1;  // a new episode each time, as in a run
+    h.reset(e);
+    frames = d.history(h.context()).frames.size();
   }
-  state.SetLabel(std::string(kScenes[state.range(0)]) + ", " + std::to_string(frames) + " frames");
+  // Process CPU seconds per reset: half of it is the wall time on two idle cores at best.
+  state.counters["cpu_s"] = benchmark::Counter(static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC /
+                                               static_cast<double>(state.iterations()));
+  state.counters["frames"] = static_cast<double>(frames);
+  state.SetLabel(kScenes[state.range(0)]);
 }
 BENCHMARK(BM_EpisodeReset)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
