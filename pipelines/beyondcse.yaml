@@ -4,10 +4,11 @@
 # views scored by Eq. 5, executed, integrated, Point on every new view, Eq. 6
 # updates), the same grasp stack as the main job.
 #
-# The event track P comes from truth.event_track (the target's true visible
-# positions over the history, through the ground-truth door) until video
-# reasoning's track recovery lands. The oracle reasoner and the metrics read
-# ground truth too; the run record marks all of them.
+# The event track P is recovered from the history by video reasoning (the
+# sub-program `recover`: Point on past frames, recent to early, tracker.lk
+# through the history, the appearance check, the lift of the visible samples);
+# in simulation only the oracle reasoner and the metrics read ground truth (the
+# run record marks them).
 #
 # The view budget is the pipeline param view_budget (--set view_budget=N, at
 # most the loop's budget of 16). Views are counted after the initial
@@ -37,8 +38,12 @@ stages:
     plugin: grasp.topdown
   mapping:
     plugin: mapping.tsdf
-  event_track:
-    plugin: truth.event_track
+  tracker:                              # past-track recovery (sub-program recover)
+    plugin: tracker.lk
+  frames:
+    plugin: video.frame_at
+  tracks:
+    plugin: video.tracks
   belief:
     plugin: belief.event_prior
   views:
@@ -61,6 +66,51 @@ stages:
   not_moved:
     plugin: std.text
     params: {text: "the arm could not take the best view"}
+# Past-track recovery (the paper's Video Reasoning for a hidden target): sampled
+# past frames, most recent first; a candidate Point finds is tracked through the
+# whole history at its full frame rate; a track still seen at the end is not the
+# hidden target; the rest get the appearance check at their last sighting; the
+# first that passes is lifted (visible samples with valid depth, base frame) to
+# P = (q_1..q_m), which seeds belief.init.
+subprograms:
+  recover:
+    in: {video: Video, target: string, step: int}
+    out: {track: Track3D, recovered: bool, from_frame: int}
+    do:
+      - call: tracks.none               # the answer when no past frame shows it
+        out: {track: track, valid: recovered}
+      - set: {from_frame: -1}
+      - for: k                          # sampled past frames, most recent first
+        in: range(len(video) - 2, -1, -step)
+        budget: 1000
+        until: recovered
+        do:
+          - call: frames.at
+            in: {video: video, index: k}
+            out: {frame: past}
+          - call: reasoner.point
+            in: {target: target, frame: past}
+            out: {pixel: candidate, visible: seen}
+          - if: seen
+            then:
+              - call: tracks.query
+                in: {pixel: candidate}
+              - call: tracker.track     # through the whole history, both ways from k
+                in: {video: video, query_frame: k, queries: queries}
+              - call: tracks.at_end     # a track still seen at the end is not the hidden target
+              - if: not visible_at_end
+                then:
+                  - call: tracks.last_seen
+                    in: {video: video}
+                    out: {frame: seen_frame, pixel: seen_pixel, index: seen_index}
+                  - call: reasoner.verify
+                    in: {target: target, frame: seen_frame, pixel: seen_pixel}
+                  - if: match
+                    then:
+                      - call: tracks.lift
+                        in: {video: video}
+                        out: {track: track, valid: recovered}
+                      - set: {from_frame: k}
 program:
   - set: {views: 0, collision: false, localized: false}
   - call: robot.history                 # video, initial
@@ -99,7 +149,11 @@ program:
           - call: no_point.get
             out: {value: reason}
     else:
-      - call: event_track.track         # track P, valid
+      - call: frames.stride             # step: search as many past frames as the MLLM sees
+        in: {video: video}
+      - run: recover                    # the event track P (empty: never seen, uniform b_0)
+        in: {video: video, target: target, step: step}
+        out: {track: track, recovered: recovered, from_frame: from_frame}
       - call: belief.init               # belief b_0
         in: {track: track}
       - call: true_box.get              # evaluation only: drawn into eval_*.png

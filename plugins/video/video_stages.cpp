@@ -31,15 +31,28 @@ void ExpandBox::run(std::string_view, Io& io, Context&) {
 // ---- video.frame_at
 StageSpec FrameAt::spec() {
   return {.type = "video.frame_at",
-          .description = "the frame of a video at an index (negative counts from the end)",
-          .params = {},
+          .description = "the frame of a video at an index (negative counts from the end), and the stride of a "
+                         "search over as many frames as the MLLM is shown",
+          .params = {param_int("frames", 96, 1, 100000,
+                               "frames a search visits at least (the paper samples 96 for the MLLM)")},
           .ops = {{"at",
                    "video + index -> frame",
                    {in_port("video", "Video", "the video"), in_port("index", "int", "frame index; -1 is the last"),
-                    out_port("frame", "RgbdFrame", "the frame")}}}};
+                    out_port("frame", "RgbdFrame", "the frame")}},
+                  {"stride",
+                   "video -> a step (its length / frames, at least 1) that visits at least `frames` of its frames",
+                   {in_port("video", "Video", "the video"), out_port("step", "int", "the step, at least 1")}}}};
 }
-void FrameAt::run(std::string_view, Io& io, Context&) {
+std::int64_t stride_for(std::int64_t length, std::int64_t frames) {
+  return frames <= 0 ? 1 : std::max<std::int64_t>(1, length / frames);
+}
+void FrameAt::configure(const Params& p, Context&) { frames_ = int(p.get_int("frames")); }
+void FrameAt::run(std::string_view op, Io& io, Context&) {
   const Video& v = io.in<Video>("video");
+  if (op == "stride") {
+    io.out("step", stride_for(std::int64_t(v.frames.size()), frames_));
+    return;
+  }
   const std::int64_t n = std::int64_t(v.frames.size()), i = io.in<std::int64_t>("index");
   const std::int64_t k = i < 0 ? n + i : i;
   if (k < 0 || k >= n)

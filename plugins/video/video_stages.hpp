@@ -19,12 +19,20 @@ class ExpandBox : public Stage {
   double factor_ = 2.0;
 };
 
-/// Indexing a video: the frame at an index (negative counts from the end).
+/// Indexing a video: the frame at an index (negative counts from the end), and
+/// the stride of a search that visits as many frames as the MLLM is shown.
 class FrameAt : public Stage {
  public:
   static StageSpec spec();
+  void configure(const Params& params, Context& ctx) override;
   void run(std::string_view op, Io& io, Context& ctx) override;
+
+ private:
+  int frames_ = 96;
 };
+
+/// The step length / frames (at least 1): a search with it visits at least `frames` frames.
+std::int64_t stride_for(std::int64_t length, std::int64_t frames);
 
 /// Pixel tracks as the recovery needs them: one query from a pixel, whether a
 /// track is still seen at the end, where it was last seen, and its visible

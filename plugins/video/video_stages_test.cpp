@@ -45,6 +45,17 @@ TEST(VideoFrameAt, IndexesFromBothEndsAndRefusesOutside) {
   }
 }
 
+TEST(VideoFrameAt, StrideVisitsAtLeastTheMllmsFrameCount) {
+  EXPECT_EQ(video_stages::stride_for(71, 96), 1);   // a short history: every frame
+  EXPECT_EQ(video_stages::stride_for(300, 96), 3);  // 100 of 300 frames visited
+  EXPECT_EQ(video_stages::stride_for(200, 96), 2);  // 100 of 200
+  EXPECT_EQ(video_stages::stride_for(0, 96), 1);
+  Video v;
+  for (int i = 0; i < 10; ++i) v.frames.push_back(frame(i, 1, 0));
+  auto h = StageHarness::of<video_stages::FrameAt>({{"frames", "4"}});
+  EXPECT_EQ(h.run("stride", {{"video", Value::make(v)}}).at("step").as<std::int64_t>(), 2);  // 0, 2, 4, 6, 8
+}
+
 TEST(VideoTracks, LiftsVisibleSamplesWithValidDepthIntoTheBaseFrame) {
   Video v;
   v.frames = {frame(0.0, 2.0f, 0.0), frame(0.1, 2.0f, 0.5), frame(0.2, 0.0f, 0.0), frame(0.3, 2.0f, 1.0)};

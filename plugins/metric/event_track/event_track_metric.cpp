@@ -35,7 +35,8 @@ StageSpec EventTrackMetric::spec() {
   return {.type = "metric.event_track",
           .description = "distance from the recovered event track's last point to the centroid of the target's "
                          "visible surface in the last history frame where it shows (reads ground truth)",
-          .params = {param_int("min_pixels", 20, 1, 100000, "fewest visible target pixels that count as a sighting")},
+          .params = {param_int("min_pixels", 100, 1, 100000,
+                              "fewest visible target pixels that count as a sighting (100: the oracle reasoner's minimum area)")},
           .ops = {{"check",
                    "event track P + history -> its error against the truth",
                    {in_port("video", "Video", "the history video"),

@@ -27,7 +27,7 @@ class EventTrackMetric : public Stage {
   void run(std::string_view op, Io& io, Context& ctx) override;
 
  private:
-  int min_pixels_ = 20;
+  int min_pixels_ = 100;
 };
 
 }  // namespace bcse::metric_event_track

@@ -13,6 +13,11 @@ struct LkOptions {
   double fb_threshold = 1.0;    ///< max forward-backward error of a visible step, pixels
   double max_residual = 25.0;   ///< max mean absolute patch difference (0-255) of a visible step
   int max_gap = 15;             ///< frames a lost point is searched for from where it was last seen
+  /// Occlusion tests beyond the step's own (0 turns each off):
+  int patch = 11;                   ///< side of the appearance patch, pixels
+  double max_appearance = 30.0;     ///< max mean absolute difference (0-255) from the query frame's patch
+  double still_residual = 3.0;      ///< a point LK cannot move stays seen if its patch changed by at most this
+  double max_depth_step = 0.03;     ///< max depth change per frame, metres (+2 %), where depth is registered to colour
 };
 
 /// Tracks `queries` given in frame `query_frame` through every frame of `video`

@@ -102,6 +102,55 @@ TEST(TrackerLk, AnOccludedPointIsInvisibleThenFoundAgain) {
   for (std::size_t k = 0; k < q.size(); ++k) EXPECT_FALSE(lost.visible[k][6]);
 }
 
+TEST(TrackerLk, AStillPointWithoutTextureStaysSeen) {
+  // A flat region LK cannot move a point in (no gradient): it is still seen where its patch did
+  // not change, and lost once something covers it.
+  Video v = shifted_video(6, 0, 0);
+  for (std::size_t f = 0; f < v.frames.size(); ++f) {
+    auto copy = std::make_shared<RgbdFrame>(*v.frames[f]);
+    for (int y = 60; y < 180; ++y)
+      for (int x = 60; x < 180; ++x)
+        for (int c = 0; c < 3; ++c) copy->color.at(x, y, c) = 90;
+    if (f == 4)
+      for (int y = 100; y < 140; ++y)
+        for (int x = 100; x < 140; ++x) copy->color.at(x, y, 0) = 250;  // a red card over the point
+    v.frames[f] = copy;
+  }
+  const PixelTracks t = tracker_lk::track_lk(v, 0, {{120, 120}}, {});
+  EXPECT_TRUE(t.visible[0][1] && t.visible[0][2] && t.visible[0][3]);
+  EXPECT_FALSE(t.visible[0][4]);
+  EXPECT_TRUE(t.visible[0][5]);
+  tracker_lk::LkOptions off;
+  off.still_residual = 0;
+  EXPECT_FALSE(tracker_lk::track_lk(v, 0, {{120, 120}}, off).visible[0][1]) << "without the rule LK loses it";
+}
+
+TEST(TrackerLk, ADepthJumpUnderAnUnchangedLookIsAnOcclusion) {
+  // The texture stands still; in frames 3 and 4 something 40 cm nearer covers the points (depth
+  // registered to colour, as in the simulation and a RealSense's aligned depth).
+  Video v = shifted_video(7, 0, 0);
+  for (std::size_t f = 0; f < v.frames.size(); ++f) {
+    auto copy = std::make_shared<RgbdFrame>(*v.frames[f]);
+    copy->intrinsics.min_depth = 0.1, copy->intrinsics.max_depth = 5.0;
+    copy->depth = DepthImage(320, 240, 1, 1.0f);
+    if (f == 3 || f == 4)
+      for (int y = 80; y < 140; ++y)
+        for (int x = 100; x < 160; ++x) copy->depth.at(x, y) = 0.6f;
+    v.frames[f] = copy;
+  }
+  const PixelList q = grid(115, 95, 145, 125, 3);
+  const PixelTracks t = tracker_lk::track_lk(v, 0, q, {});
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    EXPECT_TRUE(t.visible[k][2]) << k;
+    EXPECT_FALSE(t.visible[k][3]) << k;
+    EXPECT_FALSE(t.visible[k][4]) << k;
+    EXPECT_TRUE(t.visible[k][5]) << k;
+  }
+  tracker_lk::LkOptions off;
+  off.max_depth_step = 0;
+  EXPECT_TRUE(tracker_lk::track_lk(v, 0, q, off).visible[0][3]) << "colour alone cannot see it";
+}
+
 TEST(TrackerLk, RefusesAQueryFrameOutsideTheVideo) {
   const Video v = shifted_video(3, 0, 0);
   try {
