@@ -43,7 +43,8 @@ stages:
   frames:
     plugin: video.frame_at
   tracks:
-    plugin: video.tracks
+    plugin: video.tracks                # a target nearer than the D435's 0.17 m has no depth of its own
+    params: {max_radius: 30}            # at the pixel: the lift looks further for its valid part
   belief:
     plugin: belief.event_prior
   views:

@@ -330,27 +330,80 @@ TEST(ReasonerOpenAi, TheCacheReplaysWithTheServerStoppedAndTheKeyIsNeverWritten)
   }
 }
 
-// Recorded answers (testdata/) for the first query of scenes/visible/visible_1.yaml drive the whole
-// video-reasoning part of a pipeline in the simulated world: the lifted point lands in the target's box.
+// Recorded answers for the first query of scenes/visible/visible_1.yaml:
+// testdata/visible_1_q1.json holds what the local server answered for each op
+// (written from the scene: its events, the target's box and a pixel on it, in
+// the model's 0-1000 grid), and testdata/visible_1_q1.cache the request cache
+// the recording run wrote (one file per request, named by the hash of the
+// request). Re-record with BCSE_OPENAI_RECORD=1 (the test then writes the cache
+// folder instead of comparing with it).
+namespace {
+fs::path recorded_cache() { return fs::path(BCSE_OPENAI_TESTDATA) / "visible_1_q1.cache"; }
+
+std::map<std::string, std::string> files_in(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& f : fs::directory_iterator(dir)) {
+    std::ifstream is(f.path(), std::ios::binary);
+    std::stringstream ss;
+    ss << is.rdbuf();
+    out[f.path().filename().string()] = ss.str();
+  }
+  return out;
+}
+
+RunOptions visible_1_q1(const fs::path& out) {
+  return {.seed = 1, .scene = std::string(BCSE_SCENES) + "/visible/visible_1.yaml", .out_dir = out, .max_episodes = 1};
+}
+}  // namespace
+
+// The committed cache replays the recorded episode offline: no server anywhere.
+TEST(ReasonerOpenAi, TheRecordedEpisodeReplaysOfflineFromTheCommittedCache) {
+  Registry reg;
+  load_plugins({fs::path(BCSE_PLUGIN_DIR)}, reg);
+  if (!reg.find("robot_driver.sim") || !reg.find("reasoner.openai") || !reg.find("metric.localization"))
+    GTEST_SKIP() << "needs the sim driver, std, metric and reasoner.openai modules";
+  const json answers = json::parse(std::ifstream(fs::path(BCSE_OPENAI_TESTDATA) / "visible_1_q1.json"));
+  const fs::path out = temp_dir("offline");
+  const Pipeline p = load_pipeline(fs::path(BCSE_OPENAI_TESTDATA) / "reason.yaml", reg,
+                                   {{"reasoner.endpoint", "http://127.0.0.1:9/v1"}, {"reasoner.cache", "replay"},
+                                    {"reasoner.cache_dir", recorded_cache().string()}});
+  const RunSummary s = run_pipeline(p, reg, visible_1_q1(out));
+  ASSERT_EQ(s.episodes.size(), 1u);
+  ASSERT_EQ(s.episodes[0].status, EpisodeResult::Status::Success)
+      << s.episodes[0].cause << " (a cache miss means this build renders or encodes the frames differently from the "
+      << "recording; re-record with BCSE_OPENAI_RECORD=1)";
+  const json v = json::parse(s.episodes[0].values_json);
+  EXPECT_EQ(v.at("target"), answers.at("select").at("target"));
+  EXPECT_EQ(v.at("events").size(), answers.at("record").at("events").size());
+  EXPECT_TRUE(v.at("inside").get<bool>()) << v.dump();
+  int lines = 0;
+  for (const auto& f : fs::recursive_directory_iterator(out))
+    if (f.path().filename() == "reasoner.requests.jsonl") {
+      std::ifstream is(f.path());
+      for (std::string line; std::getline(is, line); ++lines) EXPECT_TRUE(json::parse(line).at("cached").get<bool>());
+    }
+  EXPECT_EQ(lines, 4);
+}
+
+// The recorded answers served by the local server drive Record, Select, Locate and Point in the
+// simulated world; the requests are exactly the recorded ones (the same cache files) and the
+// offline replay gives the same values.
 TEST(ReasonerOpenAi, RecordedAnswersDriveASimulatedEpisodeEndToEnd) {
   Registry reg;
   load_plugins({fs::path(BCSE_PLUGIN_DIR)}, reg);
   if (!reg.find("robot_driver.sim") || !reg.find("reasoner.openai") || !reg.find("metric.localization"))
     GTEST_SKIP() << "needs the sim driver, std, metric and reasoner.openai modules";
-  const fs::path answers_file = fs::path(BCSE_OPENAI_TESTDATA) / "visible_1_q1.json";
-  if (!fs::exists(answers_file)) GTEST_SKIP() << "the recorded answers " << answers_file << " are not recorded yet";
-  std::ifstream af(answers_file);
-  const json answers = json::parse(af);
+  const json answers = json::parse(std::ifstream(fs::path(BCSE_OPENAI_TESTDATA) / "visible_1_q1.json"));
   FakeServer server([&](const json& r) { return std::pair{200, answers.at(op_of(r)).dump()}; });
   ::setenv("BCSE_TEST_OPENAI_KEY", kKey, 1);
-  const fs::path out = temp_dir("episode"), cache = temp_dir("episode_cache");
+  const bool recording = std::getenv("BCSE_OPENAI_RECORD") != nullptr;
+  const fs::path out = temp_dir("episode"), cache = recording ? recorded_cache() : temp_dir("episode_cache");
+  if (recording) fs::remove_all(cache);
   const fs::path pipeline = fs::path(BCSE_OPENAI_TESTDATA) / "reason.yaml";
   const std::vector<Override> set = {{"reasoner.endpoint", server.endpoint()}, {"reasoner.cache_dir", cache.string()},
                                      {"reasoner.api_key_env", "BCSE_TEST_OPENAI_KEY"}};
   const Pipeline p = load_pipeline(pipeline, reg, set);
-  const RunOptions opt{.seed = 1, .scene = std::string(BCSE_SCENES) + "/visible/visible_1.yaml",
-                       .out_dir = out, .max_episodes = 1};
-  const RunSummary s = run_pipeline(p, reg, opt);
+  const RunSummary s = run_pipeline(p, reg, visible_1_q1(out));
   ASSERT_EQ(s.episodes.size(), 1u);
   ASSERT_EQ(s.episodes[0].status, EpisodeResult::Status::Success) << s.episodes[0].cause;
   const json v = json::parse(s.episodes[0].values_json);
@@ -377,13 +430,15 @@ TEST(ReasonerOpenAi, RecordedAnswersDriveASimulatedEpisodeEndToEnd) {
       EXPECT_EQ(lines, 4);
     }
   EXPECT_TRUE(found_record);
-  // Replayed offline with the server stopped: the same values.
+  // The same requests as the recording: the same four cache files, byte for byte.
+  EXPECT_EQ(files_in(cache), files_in(recorded_cache()));
+  // Replayed offline from the committed cache with the server stopped: the same values.
   server.stop();
   const fs::path out2 = temp_dir("episode_replay");
-  const Pipeline replay = load_pipeline(pipeline, reg, {set[0], set[1], {"reasoner.cache", "replay"}});
-  RunOptions opt2 = opt;
-  opt2.out_dir = out2;
-  const RunSummary s2 = run_pipeline(replay, reg, opt2);
+  const Pipeline replay = load_pipeline(pipeline, reg,
+                                        {set[0], {"reasoner.cache_dir", recorded_cache().string()},
+                                         {"reasoner.cache", "replay"}});
+  const RunSummary s2 = run_pipeline(replay, reg, visible_1_q1(out2));
   ASSERT_EQ(s2.episodes[0].status, EpisodeResult::Status::Success) << s2.episodes[0].cause;
   EXPECT_EQ(s2.episodes[0].values_json, s.episodes[0].values_json);
   // The key is in no file the runs wrote.
