@@ -70,9 +70,10 @@ stages:
 # Past-track recovery (the paper's Video Reasoning for a hidden target): sampled
 # past frames, most recent first; a candidate Point finds is tracked through the
 # whole history at its full frame rate; a track still seen at the end is not the
-# hidden target; the rest get the appearance check at their last sighting; the
-# first that passes is lifted (visible samples with valid depth, base frame) to
-# P = (q_1..q_m), which seeds belief.init.
+# hidden target; the rest get the appearance check at their last sighting (if
+# that fails but the candidate itself passes, the track is kept up to the
+# candidate's frame); the first that passes is lifted (visible samples with
+# valid depth, base frame) to P = (q_1..q_m), which seeds belief.init.
 subprograms:
   recover:
     in: {video: Video, target: string, step: int}
@@ -112,6 +113,18 @@ subprograms:
                         in: {video: video}
                         out: {track: track, valid: recovered}
                       - set: {from_frame: k}
+                    else:                   # its later sightings are not the target (the point slid off):
+                      - call: reasoner.verify   # if the candidate itself passes, keep the track up to k
+                        in: {target: target, frame: past, pixel: candidate}
+                        out: {match: candidate_match}
+                      - if: candidate_match
+                        then:
+                          - call: tracks.cut
+                            in: {index: k}
+                          - call: tracks.lift
+                            in: {tracks: cut, video: video}
+                            out: {track: track, valid: recovered}
+                          - set: {from_frame: k}
 program:
   - set: {views: 0, collision: false, localized: false}
   - call: robot.history                 # video, initial

@@ -115,6 +115,9 @@ StageSpec Tracks::spec() {
                     out_port("frame", "RgbdFrame", "frame of the last sighting"),
                     out_port("pixel", "Pixel", "the track's pixel there"),
                     out_port("index", "int", "its frame index (-1 if never seen)")}},
+                  {"cut", "the tracks seen no later than a frame (later samples marked unseen)",
+                   {tracks(), in_port("index", "int", "the last frame kept"),
+                    out_port("cut", "PixelTracks", "the tracks, unseen after frame index")}},
                   {"lift", "the first track's visible samples with valid depth -> P in the base frame",
                    {tracks(), in_port("video", "Video", "the tracked video"),
                     out_port("track", "Track3D", "event track P = (q_1..q_m), time-ordered"),
@@ -149,6 +152,12 @@ void Tracks::run(std::string_view op, Io& io, Context&) {
     io.out("index", last);
     io.out("frame", last >= 0 ? *v.frames[std::size_t(last)] : *v.frames.back());
     io.out("pixel", last >= 0 ? t.tracks[0][std::size_t(last)] : Pixel{});
+  } else if (op == "cut") {
+    PixelTracks c = t;
+    const std::int64_t last = io.in<std::int64_t>("index");
+    for (auto& vis : c.visible)
+      for (std::size_t f = std::size_t(std::max<std::int64_t>(last + 1, 0)); f < vis.size(); ++f) vis[f] = false;
+    io.out("cut", std::move(c));
   } else if (op == "lift") {
     Track3D P = lift_track(t, 0, io.in<Video>("video"), window_, max_radius_);
     io.out("valid", int(P.points.size()) >= min_points_);

@@ -73,6 +73,10 @@ TEST(VideoTracks, LiftsVisibleSamplesWithValidDepthIntoTheBaseFrame) {
   const auto seen = h.run("last_seen", {{"tracks", Value::make(t)}, {"video", Value::make(v)}});
   EXPECT_EQ(seen.at("index").as<std::int64_t>(), 2);
   EXPECT_DOUBLE_EQ(seen.at("frame").as<RgbdFrame>().stamp, 0.2);
+  const PixelTracks cut = h.run("cut", {{"tracks", Value::make(t)}, {"index", Value::make<std::int64_t>(0)}})
+                              .at("cut").as<PixelTracks>();
+  EXPECT_EQ(cut.visible[0], (std::vector<bool>{true, false, false, false}));
+  EXPECT_EQ(cut.tracks[0][1].u, 42.0);  // positions are kept
   auto strict = StageHarness::of<video_stages::Tracks>({{"min_points", "3"}});
   EXPECT_FALSE(strict.run("lift", {{"tracks", Value::make(t)}, {"video", Value::make(v)}}).at("valid").as<bool>());
 }

@@ -60,7 +60,9 @@ TEST(TrackerLk, TapVidScoresAgainstTrueTracksOnASimulatedHistory) {
               << " samples visible)\n";
     EXPECT_GT(s.visible, s.samples / 2);
     EXPECT_GT(s.position_accuracy, 0.75);
-    // Occlusion accuracy and average Jaccard are reported, not yet good enough to assert (see README).
+    // Measured 0.985 / 0.96 (query frame 0) and 0.985 / 0.93 (middle); before the occlusion tests 0.52 / 0.49.
+    EXPECT_GT(s.occlusion_accuracy, 0.9);
+    EXPECT_GT(s.average_jaccard, 0.8);
   }
 }
 
