@@ -45,15 +45,7 @@ Command add_reason_command(CLI::App& app, PluginOptions& plugins) {
             const fs::path file = o->pipeline.empty() ? reason_pipeline() : fs::path(o->pipeline);
             Registry reg;
             Pipeline p;
-            try {
-              p = parse_pipeline(file, overrides);
-              bool ok = load_all(reg, plugins, p.plugin_path);
-              validate_pipeline(p, reg);
-              if (!ok) return int(kInputError);
-            } catch (const LoadError& e) {
-              std::cerr << e.what();
-              return int(kInputError);
-            }
+            if (!load_runnable(file, overrides, plugins, reg, p)) return int(kInputError);
             RunOptions ro;
             ro.scene = o->video;
             ro.out_dir = o->out;

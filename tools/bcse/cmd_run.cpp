@@ -60,15 +60,7 @@ Command add_run_command(CLI::App& app, PluginOptions& plugins) {
             const std::filesystem::path file = o->pipeline.empty() ? default_pipeline() : std::filesystem::path(o->pipeline);
             Registry reg;
             Pipeline p;
-            try {
-              p = parse_pipeline(file, overrides);
-              bool ok = load_all(reg, plugins, p.plugin_path);
-              validate_pipeline(p, reg);
-              if (!ok) return int(kInputError);
-            } catch (const LoadError& e) {
-              std::cerr << e.what();
-              return int(kInputError);
-            }
+            if (!load_runnable(file, overrides, plugins, reg, p)) return int(kInputError);
             RunOptions ro;
             ro.seed = o->seed;
             ro.scene = o->scene;

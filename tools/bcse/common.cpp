@@ -14,6 +14,21 @@ bool load_all(Registry& reg, const PluginOptions& opts, const std::vector<fs::pa
   return errors.empty();
 }
 
+bool load_runnable(const std::filesystem::path& file, const std::vector<Override>& overrides,
+                   const PluginOptions& plugins, Registry& reg, Pipeline& out) {
+  try {
+    Pipeline p = parse_pipeline(file, overrides);
+    const bool ok = load_all(reg, plugins, p.plugin_path);
+    validate_pipeline(p, reg);
+    if (!ok) return false;
+    out = std::move(p);
+    return true;
+  } catch (const LoadError& e) {
+    std::cerr << e.what();
+    return false;
+  }
+}
+
 bool parse_overrides(const std::vector<std::string>& sets, std::vector<Override>& out) {
   bool ok = true;
   for (const auto& s : sets) {

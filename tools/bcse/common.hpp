@@ -27,6 +27,11 @@ bool load_all(Registry& reg, const PluginOptions& opts, const std::vector<std::f
 /// `--set key=value` strings to overrides; prints the bad ones and returns false.
 bool parse_overrides(const std::vector<std::string>& sets, std::vector<Override>& out);
 
+/// Parses `file` with `overrides`, loads the plugins it needs and validates it;
+/// prints what is wrong (located) and returns false, the pipeline untouched.
+bool load_runnable(const std::filesystem::path& file, const std::vector<Override>& overrides,
+                   const PluginOptions& plugins, Registry& reg, Pipeline& out);
+
 /// The pipeline the main job runs when none is given.
 std::filesystem::path default_pipeline();
 
