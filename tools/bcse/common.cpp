@@ -5,13 +5,28 @@
 namespace bcse::cli {
 namespace fs = std::filesystem;
 
-bool load_all(Registry& reg, const PluginOptions& opts, const std::vector<fs::path>& extra) {
+bool load_all(Registry& reg, const PluginOptions& opts, const std::vector<fs::path>& extra, bool probe) {
   std::vector<fs::path> dirs = default_plugin_path();
   for (const auto& d : opts.dirs) dirs.emplace_back(d);
   for (const auto& d : extra) dirs.push_back(d);
-  auto errors = load_plugins(dirs, reg);
+  auto errors = load_plugins(dirs, reg, LoadOptions{.probe = probe});
   for (const auto& e : errors) std::cerr << "error: broken plugin " << e.str() << "\n";
   return errors.empty();
+}
+
+bool load_runnable(const std::filesystem::path& file, const std::vector<Override>& overrides,
+                   const PluginOptions& plugins, Registry& reg, Pipeline& out) {
+  try {
+    Pipeline p = parse_pipeline(file, overrides);
+    const bool ok = load_all(reg, plugins, p.plugin_path);
+    validate_pipeline(p, reg);
+    if (!ok) return false;
+    out = std::move(p);
+    return true;
+  } catch (const LoadError& e) {
+    std::cerr << e.what();
+    return false;
+  }
 }
 
 bool parse_overrides(const std::vector<std::string>& sets, std::vector<Override>& out) {

@@ -19,10 +19,18 @@ struct PluginOptions {
 
 /// Loads plugins from the default path plus `extra`; prints every broken plugin
 /// (path and reason) to stderr. Returns false if any plugin failed.
-bool load_all(Registry& reg, const PluginOptions& opts, const std::vector<std::filesystem::path>& extra = {});
+/// `probe`: open each library in a child process first (validate, plugins), so a
+/// library that crashes, exits or hangs while loading is named, not fatal.
+bool load_all(Registry& reg, const PluginOptions& opts, const std::vector<std::filesystem::path>& extra = {},
+              bool probe = false);
 
 /// `--set key=value` strings to overrides; prints the bad ones and returns false.
 bool parse_overrides(const std::vector<std::string>& sets, std::vector<Override>& out);
+
+/// Parses `file` with `overrides`, loads the plugins it needs and validates it;
+/// prints what is wrong (located) and returns false, the pipeline untouched.
+bool load_runnable(const std::filesystem::path& file, const std::vector<Override>& overrides,
+                   const PluginOptions& plugins, Registry& reg, Pipeline& out);
 
 /// The pipeline the main job runs when none is given.
 std::filesystem::path default_pipeline();
