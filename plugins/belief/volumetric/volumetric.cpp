@@ -49,6 +49,13 @@ std::vector<double> event_prior_weights(const VoxelLattice& lat, const std::vect
   return m;
 }
 
+Vec3 rest_on_support(const Vec3& q, Mat3& sigma, double support, double rest) {
+  const double drop = q.z() - (support + rest);
+  if (!(drop > 0)) return q;
+  sigma(2, 2) += 0.25 * drop * drop;
+  return {q.x(), q.y(), support + rest};
+}
+
 std::optional<double> sigma_from_occupied_fraction(std::optional<double> f, double voxel) {
   if (!f || !(*f >= 0) || !(*f < 1) || !(voxel > 0)) return std::nullopt;
   return -std::log1p(-*f) / voxel;
@@ -74,7 +81,10 @@ StageSpec VolumetricBelief::event_prior_spec() {
   auto p = common_params();
   p.insert(p.begin(), {param_double("rho", 2.0, 1.0, 1000.0, "the tail is the last L/rho of the event path"),
                        param_double("delta0", 0.05, 1e-4, 10.0, "minimum spread delta_0 of Sigma_e (m)"),
-                       param_double("epsilon", 0.1, 1e-9, 1.0 - 1e-9, "weight of the uniform mixture in b_0")});
+                       param_double("epsilon", 0.1, 1e-9, 1.0 - 1e-9, "weight of the uniform mixture in b_0"),
+                       param_bool("rest_on_support", true,
+                                  "a track that ends in mid-air (the target carried out of view) puts the mean "
+                                  "delta_0 above the support, with half the drop added to the vertical spread")});
   return {.type = "belief.event_prior",
           .description = "event-conditioned b_0 over Omega (Eq. 1-2; uniform without a track), Eq. 6 updates",
           .params = p};
@@ -91,6 +101,7 @@ void VolumetricBelief::configure(const Params& p, Context&) {
     rho_ = p.get_double("rho");
     delta0_ = p.get_double("delta0");
     epsilon_ = p.get_double("epsilon");
+    rest_on_support_ = p.get_bool("rest_on_support");
   }
   model_.kappa = p.get_double("kappa");
   model_.sigma_t = p.get_double("sigma_t");
@@ -114,9 +125,12 @@ Belief VolumetricBelief::init(const Map& map, const Track3D& track, Context& ctx
   std::vector<double> w;
   std::ostringstream msg;
   if (event_prior_ && !track.empty()) {
-    const Mat3 S = event_covariance(track.points, rho_, delta0_);
-    w = event_prior_weights(grid.lattice, cells, track.points.back(), S, epsilon_);
-    msg << "b_0: event prior at (" << track.points.back().transpose() << "), sqrt diag Sigma_e ("
+    Mat3 S = event_covariance(track.points, rho_, delta0_);
+    Vec3 mu = track.points.back();
+    if (rest_on_support_) mu = rest_on_support(mu, S, support_, delta0_);
+    w = event_prior_weights(grid.lattice, cells, mu, S, epsilon_);
+    msg << "b_0: event prior at (" << mu.transpose() << ") (track ends at (" << track.points.back().transpose()
+        << ")), sqrt diag Sigma_e ("
         << S.diagonal().cwiseSqrt().transpose() << ") m, ";
   } else {
     w.assign(cells.size(), 1.0);

@@ -17,6 +17,11 @@ Mat3 event_covariance(const std::vector<Vec3>& path, double rho, double delta0);
 /// Eq. 2 on Omega's cells: (1 - eps) N_Omega(x; mu, Sigma) + eps / |Omega|, as masses.
 std::vector<double> event_prior_weights(const VoxelLattice& lattice, const std::vector<std::int64_t>& cells,
                                         const Vec3& mu, const Mat3& sigma, double epsilon);
+/// An object is not left in mid-air: when the last track point lies more than
+/// `rest` above the support, the mean drops to `rest` above it and half the drop
+/// is added to the vertical spread (it may have come to rest on something higher).
+/// Returns the changed mean; `sigma` grows in place.
+Vec3 rest_on_support(const Vec3& q_m, Mat3& sigma, double support_height, double rest);
 /// sigma_t from the occupied fraction f of the voxels the first frame resolved,
 /// read as Beer-Lambert attenuation over one voxel: -ln(1 - f) / voxel.
 std::optional<double> sigma_from_occupied_fraction(std::optional<double> f, double voxel);
@@ -34,7 +39,7 @@ class VolumetricBelief : public BeliefModel {
  private:
   bool event_prior_;
   double rho_ = 2, delta0_ = 0.05, epsilon_ = 0.1, support_ = 0;
-  bool sigma_from_map_ = true;
+  bool sigma_from_map_ = true, rest_on_support_ = true;
   ObservationModel model_;
 };
 

@@ -189,3 +189,16 @@ TEST(Stages, EmptyOmegaIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("admissible workspace is empty"), std::string::npos);
   }
 }
+
+TEST(EventPrior, TrackEndingInMidAirRestsOnTheSupport) {
+  Mat3 S = 0.05 * 0.05 * Mat3::Identity();
+  // 0.25 m up, support at 0, rest 0.05: a drop of 0.2 m, half of it as a standard deviation.
+  const Vec3 mu = belief::rest_on_support(Vec3(0.3, 0.1, 0.25), S, 0.0, 0.05);
+  EXPECT_TRUE(mu.isApprox(Vec3(0.3, 0.1, 0.05)));
+  EXPECT_NEAR(S(2, 2), 0.05 * 0.05 + 0.1 * 0.1, 1e-12);
+  EXPECT_NEAR(S(0, 0), 0.05 * 0.05, 1e-12);
+  // At or below the rest height nothing changes.
+  Mat3 S2 = S;
+  EXPECT_TRUE(belief::rest_on_support(Vec3(0.3, 0.1, 0.04), S2, 0.0, 0.05).isApprox(Vec3(0.3, 0.1, 0.04)));
+  EXPECT_TRUE(S2.isApprox(S));
+}

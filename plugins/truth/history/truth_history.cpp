@@ -19,8 +19,8 @@ StageSpec EventTrack::spec() {
   return {.type = "truth.event_track",
           .description = "the target's true centre over the history frames (ground truth; stands in for track recovery)",
           .params = {param_bool("visible_only", true,
-                                "keep only frames where the target shows in the camera (as a recovered track would)"),
-                     param_int("min_pixels", 30, 1, 1000000, "pixels of the target's mask that count as visible")},
+                                "keep only frames where the target (a part: its object) shows in the camera, as a recovered track would"),
+                     param_int("min_pixels", 30, 1, 1000000, "pixels of the target's (a part: its object's) mask that count as visible")},
           .ops = {{"track", "event track P = (q_1..q_m) from the history video's stamps",
                    {in_port("video", "Video", "event-history video"), out_port("track", "Track3D", "event track P"),
                     out_port("valid", "bool", "whether the track has at least one point")}}}};
@@ -35,14 +35,16 @@ void EventTrack::run(std::string_view, Io& io, Context& ctx) {
   const GroundTruth& gt = require_truth(ctx, "truth.event_track");
   const Video& video = io.in<Video>("video");
   const std::string target = gt.target();
-  const bool part = target.find('.') != std::string::npos;
-  const int id = gt.mask_id(target);
+  // A part (a mug's handle) is tracked through its object, as a recovered track
+  // would follow the mug: the handle alone is often a few pixels or turned away.
+  const std::string object = target.substr(0, target.find('.'));
+  const int id = gt.mask_id(object);
   Track3D t;
   for (const auto& f : video.frames) {
     const auto box = gt.target_box_at(f->stamp);
     if (!box) continue;
     if (visible_only_) {
-      const auto mask = part ? gt.part_mask(f->stamp) : gt.instance_mask(f->stamp);
+      const auto mask = gt.instance_mask(f->stamp);
       if (!mask || id == 0) continue;
       int n = 0;
       for (auto v : mask->data) n += v == id;

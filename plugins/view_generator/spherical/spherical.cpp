@@ -103,12 +103,12 @@ Feasibility read_feasibility(const Params& p) {
 }  // namespace
 
 StageSpec BeliefGuided::spec() {
-  auto p = feasibility_params(16, 40);
+  auto p = feasibility_params(16, 48);
   p.push_back(param_double("region_size", 0.06, 0.005, 1.0, "block size (m) over which belief mass is pooled into regions"));
   p.push_back(param_int("regions", 3, 1, 64, "high-mass regions looked at"));
-  p.push_back(param_list("radii", {0.3, 0.4}, "camera distances from a region's centre (m)"));
-  p.push_back(param_list("elevations", {40, 60, 80}, "camera elevations above the horizontal (deg)"));
-  p.push_back(param_int("azimuths", 8, 1, 72, "azimuths per elevation"));
+  p.push_back(param_list("radii", {0.35, 0.45}, "camera distances from a region's centre (m)"));
+  p.push_back(param_list("elevations", {20, 35, 50, 65}, "camera elevations above the horizontal (deg)"));
+  p.push_back(param_int("azimuths", 12, 1, 72, "azimuths per elevation"));
   return {.type = "view_generator.belief_guided",
           .description = "feasible views looking at the belief's high-mass regions from reachable distances",
           .params = p};
@@ -124,25 +124,51 @@ void BeliefGuided::configure(const Params& p, Context&) {
   if (radii_.empty() || elevations_.empty()) throw std::invalid_argument("radii and elevations must not be empty");
 }
 
-std::vector<Pose> BeliefGuided::candidates(const Belief& b) const {
+std::vector<Pose> BeliefGuided::candidates(const Belief& b, const Map* map) const {
   const auto centres = belief_regions(b, block_, regions_);
-  // Round robin over regions (heaviest first), then elevations and azimuths, so a
-  // limited number of checks still spreads over regions and sides.
-  std::vector<std::vector<Pose>> per(centres.size());
-  for (std::size_t r = 0; r < centres.size(); ++r)
+  // Per region (heaviest first): every elevation, azimuth and radius, the azimuths
+  // starting from the side facing the robot base (the arm reaches it best), then
+  // (with a map) ordered by tier.
+  struct Cand {
+    Pose T;
+    int order;          // generation order: elevation, azimuth, radius
+    int tier;           // 0 first: see the function's comment
+  };
+  std::vector<std::vector<Cand>> per(centres.size());
+  for (std::size_t r = 0; r < centres.size(); ++r) {
+    const Vec3& c = centres[r];
+    const double az0 = std::atan2(-c.y(), -c.x());
+    int order = 0;
     for (double el : elevations_)
       for (int a = 0; a < azimuths_; ++a)
         for (double rad : radii_) {
-          // Start the azimuths facing the robot base (the arm reaches that side best).
-          const double az0 = std::atan2(-centres[r].y(), -centres[r].x());
           const double az = az0 + 2 * M_PI * ((a % 2 ? -1 : 1) * ((a + 1) / 2)) / azimuths_;
-          per[r].push_back(look_at(on_sphere(centres[r], rad, el * M_PI / 180, az), centres[r]));
+          const Vec3 eye = on_sphere(c, rad, el * M_PI / 180, az);
+          Cand k{look_at(eye, c), order++, 0};
+          if (map) {
+            // Driver checks are costly (a failed IK takes ~0.1 s), so the likely
+            // useful views go first. A wrist camera reaches views that look away
+            // from the base (or steeply down) far more often than views looking
+            // back at it; a view whose line of sight to the region ends on an
+            // observed surface mostly sees the occluder. Tiers: outward and clear,
+            // outward and blocked, inward and clear, inward and blocked.
+            const Vec3 axis = c - eye;
+            const Eigen::Vector2d h(axis.x(), axis.y()), radial(eye.x(), eye.y());
+            const bool outward = h.norm() < 0.5 * axis.norm() ||  // steeper than 60 deg
+                                 (radial.norm() > 1e-6 && h.normalized().dot(radial.normalized()) > 0.3);
+            const bool blocked = map->cast(eye, axis, axis.norm() - 0.5 * block_).hit.has_value();
+            k.tier = (outward ? 0 : 2) + (blocked ? 1 : 0);
+          }
+          per[r].push_back(std::move(k));
         }
+    std::stable_sort(per[r].begin(), per[r].end(), [](const Cand& x, const Cand& y) { return x.tier < y.tier; });
+  }
+  // Round robin over regions, so a limited number of checks spreads over them.
   std::vector<Pose> out;
   for (std::size_t i = 0;; ++i) {
     bool any = false;
     for (auto& v : per)
-      if (i < v.size()) out.push_back(v[i]), any = true;
+      if (i < v.size()) out.push_back(v[i].T), any = true;
     if (!any) break;
   }
   return out;
@@ -150,7 +176,7 @@ std::vector<Pose> BeliefGuided::candidates(const Belief& b) const {
 
 ViewList BeliefGuided::generate(const ViewRequest& req, Context& ctx) {
   if (!req.belief) throw std::runtime_error("view_generator.belief_guided needs the belief (bind its 'belief' input)");
-  return keep_feasible(candidates(*req.belief), req.map, f_, ctx, "view_generator.belief_guided");
+  return keep_feasible(candidates(*req.belief, &req.map), req.map, f_, ctx, "view_generator.belief_guided");
 }
 
 StageSpec TargetSphere::spec() {

@@ -37,15 +37,19 @@ class BeliefGuided : public ViewGenerator {
   static StageSpec spec();
   void configure(const Params& params, Context& ctx) override;
   ViewList generate(const ViewRequest& request, Context& ctx) override;
-  /// The candidate poses before feasibility checks, in the order they are tried.
-  std::vector<Pose> candidates(const Belief& b) const;
+  /// The candidate poses before feasibility checks, in the order they are tried;
+  /// with a map, per region those looking away from the base (reachable) with a
+  /// clear line of sight to the region first.
+  std::vector<Pose> candidates(const Belief& b, const Map* map = nullptr) const;
 
  private:
   Feasibility f_;
   double block_ = 0.06;
   int regions_ = 3;
-  std::vector<double> radii_{0.3, 0.4}, elevations_{40, 60, 80};
-  int azimuths_ = 8;
+  // The view sphere of the scenes' solvability check (bcse scene check --reach):
+  // a hidden target is seen from some of these around it.
+  std::vector<double> radii_{0.35, 0.45}, elevations_{20, 35, 50, 65};
+  int azimuths_ = 12;
 };
 
 class TargetSphere : public ViewGenerator {

@@ -126,5 +126,43 @@ TEST(BeliefGuided, CandidatesLookAtTheHeaviestRegionFirst) {
   const Vec3 z = T.linear().col(2), o = T.translation();
   const double t = (mu - o).dot(z);
   EXPECT_LT((o + t * z - mu).norm(), 0.03);
-  EXPECT_NEAR((o + t * z - o).norm(), 0.3, 0.05);
+  EXPECT_NEAR((o + t * z - o).norm(), 0.35, 0.05);
+}
+
+TEST(BeliefGuided, ReachableViewsWithAClearLineOfSightComeFirst) {
+  // Free space, one small unknown blob (one region) and a 0.1 m high observed wall
+  // between it and the base: low views from the base's side see the wall.
+  VoxelGrid g = GridMap::make(Vec3(0.0, -0.5, 0), 0.01, 100, 100, 60, Cell::Free);
+  for (int z = 0; z < 10; ++z)
+    for (int y = 30; y < 70; ++y) g.cells[std::size_t(g.lattice.index(45, y, z))] = Cell::Occupied;
+  for (int z = 0; z < 4; ++z)
+    for (int y = 50; y < 54; ++y)
+      for (int x = 48; x < 52; ++x) g.cells[std::size_t(g.lattice.index(x, y, z))] = Cell::Unknown;
+  GridMap map(g);
+  const auto cells = admissible_cells(g, 0.0);
+  const Belief b = make_belief(g.lattice, cells, std::vector<double>(cells.size(), 1.0), {});
+  const auto regions = views::belief_regions(b, 0.06, 3);
+  ASSERT_EQ(regions.size(), 1u);
+  const Vec3 c = regions.front();
+  views::BeliefGuided gen;
+  const auto plain = gen.candidates(b), sorted = gen.candidates(b, &map);
+  ASSERT_EQ(plain.size(), sorted.size());
+  auto tier = [&](const Pose& T) {
+    const Vec3 o = T.translation(), axis = c - o;
+    const bool outward = std::hypot(axis.x(), axis.y()) < 0.5 * axis.norm() ||
+                         Eigen::Vector2d(axis.x(), axis.y()).normalized().dot(Eigen::Vector2d(o.x(), o.y()).normalized()) > 0.3;
+    const bool blocked = map.cast(o, axis, axis.norm() - 0.03).hit.has_value();
+    return (outward ? 0 : 2) + (blocked ? 1 : 0);
+  };
+  // Without the map the first view is the low one facing the base, across the wall.
+  EXPECT_EQ(tier(plain.front()), 1);
+  int last = 0;
+  std::array<int, 4> count{};
+  for (const Pose& T : sorted) {
+    const int t = tier(T);
+    EXPECT_GE(t, last) << "tiers out of order";
+    last = t;
+    ++count[std::size_t(t)];
+  }
+  for (int n : count) EXPECT_GT(n, 0);  // the scene has views of every tier
 }
