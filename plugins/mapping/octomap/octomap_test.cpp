@@ -15,6 +15,12 @@ namespace {
 // A 0.4 m cube of 1 cm voxels; the camera 0.5 m below it looks up +z at a plane
 // at base z = 0.198, inside voxel layer 19.
 constexpr double kVoxel = 0.01;
+// 256 pixels over a 77 degree field: 0.44 cm between rays at the plane, under a
+// voxel, so every voxel of the plane's layer ends a ray. (With 64 pixels the rays
+// lie 1.7 cm apart there: OctoMap, which only updates the voxels rays cross,
+// leaves holes that the TSDF, projecting every voxel into the image, does not.)
+constexpr int kPx = 256;
+constexpr double kF = 160, kC = 128;
 const std::vector<double> kBounds{0, 0, 0, 0.4, 0.4, 0.4};
 
 Pose camera_at(const Vec3& p, const Mat3& R = Mat3::Identity()) {
@@ -25,10 +31,10 @@ Pose camera_at(const Vec3& p, const Mat3& R = Mat3::Identity()) {
 }
 RgbdFrame plane_frame(double depth = 0.698, const Pose& T = camera_at({0.2, 0.2, -0.5})) {
   RgbdFrame f;
-  f.intrinsics.width = f.intrinsics.height = 64;
-  f.intrinsics.fx = f.intrinsics.fy = 40;
-  f.intrinsics.cx = f.intrinsics.cy = 32;
-  f.depth = DepthImage(64, 64, 1, static_cast<float>(depth));
+  f.intrinsics.width = f.intrinsics.height = kPx;
+  f.intrinsics.fx = f.intrinsics.fy = kF;
+  f.intrinsics.cx = f.intrinsics.cy = kC;
+  f.depth = DepthImage(kPx, kPx, 1, static_cast<float>(depth));
   f.T_base_camera = T;
   return f;
 }
@@ -42,10 +48,7 @@ OctomapConfig config() {
 Vec3 at(int x, int y, int z) { return kVoxel * Vec3(x + 0.5, y + 0.5, z + 0.5); }
 }  // namespace
 
-// DISABLED: fails today. The octree leaves holes in the plane's free space and
-// occupied layer (cells stay unknown where the TSDF resolves them): to be found
-// in OctomapMap::integrate (endpoint dedup + ray clipping) before these run.
-TEST(OctomapMap, DISABLED_PlaneCellsAreFreeBeforeOccupiedAtAndUnknownBehind) {
+TEST(OctomapMap, PlaneCellsAreFreeBeforeOccupiedAtAndUnknownBehind) {
   OctomapMap map(config());
   ASSERT_TRUE(map.integrate(plane_frame(), nullptr));
   for (int x : {5, 9, 20, 34})
@@ -81,15 +84,12 @@ TEST(OctomapMap, UnknownLengthFromComputeRayKeysMatchesTheGeometry) {
   EXPECT_NEAR(r.unknown_length, 0.2 * std::sqrt(2.0), 1e-6);
 }
 
-// DISABLED: fails today. The octree leaves holes in the plane's free space and
-// occupied layer (cells stay unknown where the TSDF resolves them): to be found
-// in OctomapMap::integrate (endpoint dedup + ray clipping) before these run.
-TEST(OctomapMap, DISABLED_RenderedDepthAndSurfaceFindThePlane) {
+TEST(OctomapMap, RenderedDepthAndSurfaceFindThePlane) {
   OctomapMap map(config());
   map.integrate(plane_frame(), nullptr);
   const DepthImage d = map.render_depth(plane_frame().intrinsics, camera_at({0.2, 0.2, -0.3}));
-  for (int v = 16; v < 48; v += 5)
-    for (int u = 16; u < 48; u += 5) EXPECT_NEAR(d.at(u, v), 0.49, 1e-4) << u << "," << v;  // entry of layer 19
+  for (int v = kPx / 4; v < 3 * kPx / 4; v += kPx / 12)
+    for (int u = kPx / 4; u < 3 * kPx / 4; u += kPx / 12) EXPECT_NEAR(d.at(u, v), 0.49, 1e-4) << u << "," << v;  // entry of layer 19
   const SurfaceCloud s = map.surface();
   ASSERT_EQ(s.points.size(), 1600u);
   for (std::size_t i = 0; i < s.points.size(); ++i) {
@@ -98,14 +98,11 @@ TEST(OctomapMap, DISABLED_RenderedDepthAndSurfaceFindThePlane) {
   }
 }
 
-// DISABLED: fails today. The octree leaves holes in the plane's free space and
-// occupied layer (cells stay unknown where the TSDF resolves them): to be found
-// in OctomapMap::integrate (endpoint dedup + ray clipping) before these run.
-TEST(OctomapMap, DISABLED_ExcludedPixelsLeaveCellsUnknown) {
+TEST(OctomapMap, ExcludedPixelsLeaveCellsUnknown) {
   OctomapMap map(config());
-  MaskImage exclude(64, 64, 1, 0);
-  for (int v = 0; v < 64; ++v)
-    for (int u = 0; u < 32; ++u) exclude.at(u, v) = 1;
+  MaskImage exclude(kPx, kPx, 1, 0);
+  for (int v = 0; v < kPx; ++v)
+    for (int u = 0; u < kPx / 2; ++u) exclude.at(u, v) = 1;
   map.integrate(plane_frame(), &exclude);
   EXPECT_EQ(map.state(at(5, 25, 19)), Cell::Unknown);
   EXPECT_EQ(map.state(at(5, 25, 2)), Cell::Unknown);
@@ -113,10 +110,7 @@ TEST(OctomapMap, DISABLED_ExcludedPixelsLeaveCellsUnknown) {
   EXPECT_EQ(map.state(at(30, 25, 2)), Cell::Free);
 }
 
-// DISABLED: fails today. The octree leaves holes in the plane's free space and
-// occupied layer (cells stay unknown where the TSDF resolves them): to be found
-// in OctomapMap::integrate (endpoint dedup + ray clipping) before these run.
-TEST(OctomapMap, DISABLED_BothBackendsAgreeOnCellStatesForTheSameFrames) {
+TEST(OctomapMap, BothBackendsAgreeOnCellStatesForTheSameFrames) {
   OctomapMap oct(config());
   TsdfConfig tc;
   tc.lattice = lattice_over(kBounds, kVoxel);
@@ -127,10 +121,10 @@ TEST(OctomapMap, DISABLED_BothBackendsAgreeOnCellStatesForTheSameFrames) {
   const Pose oblique = camera_at({-0.15, 0.2, -0.3}, Eigen::AngleAxisd(0.5, Vec3::UnitY()).toRotationMatrix());
   RgbdFrame second = plane_frame();
   second.T_base_camera = oblique;
-  for (int v = 0; v < 64; ++v)
-    for (int u = 0; u < 64; ++u) {
+  for (int v = 0; v < kPx; ++v)
+    for (int u = 0; u < kPx; ++u) {
       // Depth of the plane z = 0.198 along pixel (u, v) of the tilted camera.
-      const Vec3 dir = oblique.linear() * Vec3((u - 32) / 40.0, (v - 32) / 40.0, 1.0);
+      const Vec3 dir = oblique.linear() * Vec3((u - kC) / kF, (v - kC) / kF, 1.0);
       const double t = (0.198 - oblique.translation().z()) / dir.z();
       second.depth.at(u, v) = static_cast<float>(t);
     }
