@@ -106,8 +106,8 @@ StageSpec BeliefGuided::spec() {
   auto p = feasibility_params(16, 48);
   p.push_back(param_double("region_size", 0.06, 0.005, 1.0, "block size (m) over which belief mass is pooled into regions"));
   p.push_back(param_int("regions", 3, 1, 64, "high-mass regions looked at"));
-  p.push_back(param_list("radii", {0.35, 0.45}, "camera distances from a region's centre (m)"));
-  p.push_back(param_list("elevations", {20, 35, 50, 65}, "camera elevations above the horizontal (deg)"));
+  p.push_back(param_list("radii", {0.4, 0.5}, "camera distances from a region's centre (m)"));
+  p.push_back(param_list("elevations", {35, 50, 65, 80}, "camera elevations above the horizontal (deg)"));
   p.push_back(param_int("azimuths", 12, 1, 72, "azimuths per elevation"));
   return {.type = "view_generator.belief_guided",
           .description = "feasible views looking at the belief's high-mass regions from reachable distances",

@@ -46,9 +46,11 @@ class BeliefGuided : public ViewGenerator {
   Feasibility f_;
   double block_ = 0.06;
   int regions_ = 3;
-  // The view sphere of the scenes' solvability check (bcse scene check --reach):
-  // a hidden target is seen from some of these around it.
-  std::vector<double> radii_{0.35, 0.45}, elevations_{20, 35, 50, 65};
+  // High and far enough that the camera and gripper mostly sit above the
+  // workspace, where unknown space does not block them (the observation pose is
+  // 0.5 m from its look-at point, 53 deg up); lower views mostly put the gripper
+  // into unknown space and fail the driver's check.
+  std::vector<double> radii_{0.4, 0.5}, elevations_{35, 50, 65, 80};
   int azimuths_ = 12;
 };
 

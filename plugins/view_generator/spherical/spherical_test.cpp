@@ -126,7 +126,7 @@ TEST(BeliefGuided, CandidatesLookAtTheHeaviestRegionFirst) {
   const Vec3 z = T.linear().col(2), o = T.translation();
   const double t = (mu - o).dot(z);
   EXPECT_LT((o + t * z - mu).norm(), 0.03);
-  EXPECT_NEAR((o + t * z - o).norm(), 0.35, 0.05);
+  EXPECT_NEAR((o + t * z - o).norm(), 0.4, 0.05);
 }
 
 TEST(BeliefGuided, ReachableViewsWithAClearLineOfSightComeFirst) {
