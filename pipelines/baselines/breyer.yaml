@@ -5,6 +5,9 @@
 # (view_scorer.breyer_ig, which drops views gaining under 10 voxels: the search
 # stops when none is left). No belief, no event history. The same reasoner and
 # grasp stack as the method, the same view budget (the view_budget param).
+# Breyer et al.'s code applies the 10-voxel stop only after 12 views, like its
+# 80-view limit counted in 4 Hz frames along a continuous path; here views are
+# discrete and share the budget of 8, so the stop applies from the first view.
 bcse: 1
 name: breyer
 description: Breyer et al. 2022 next-best-view search given the true target box (target_sphere + breyer_ig), same grasp stack.
