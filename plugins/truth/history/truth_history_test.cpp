@@ -8,10 +8,11 @@ using namespace bcse;
 namespace {
 // History of three frames: the mug moves from x = 0.3 to 0.5 and is hidden in the last.
 struct History : GroundTruth {
+  std::string name = "mug";
   EventRecord events() const override { return {}; }
-  std::string target() const override { return "mug"; }
+  std::string target() const override { return name; }
   OrientedBox3 target_box() const override { return box(0.5); }
-  int mask_id(const std::string& o) const override { return o == "mug" ? 7 : 0; }
+  int mask_id(const std::string& o) const override { return o == "mug" ? 7 : o == "mug.handle" ? 9 : 0; }
   std::optional<MaskImage> instance_mask(double stamp) const override {
     MaskImage m(10, 10, 1, 0);
     if (stamp < 2) std::fill(m.data.begin(), m.data.begin() + 40, 7);
@@ -56,6 +57,17 @@ TEST(TruthEventTrack, VisibleSamplesOfTheTrueTrackThroughTheRecordedDoor) {
   auto all = bcse::testing::StageHarness::of<truth::EventTrack>({{"visible_only", "false"}});
   all.set_ground_truth(&gt);
   EXPECT_EQ(all.run("track", {{"video", Value::make(three_frames())}}).at("track").as<Track3D>().points.size(), 3u);
+}
+
+TEST(TruthEventTrack, APartIsTrackedWhileItsObjectShows) {
+  // The handle never shows in the part masks (turned away), the mug does: the
+  // track follows the mug's visible frames, as a recovered track would.
+  History gt;
+  gt.name = "mug.handle";
+  auto h = bcse::testing::StageHarness::of<truth::EventTrack>();
+  h.set_ground_truth(&gt);
+  auto out = h.run("track", {{"video", Value::make(three_frames())}});
+  EXPECT_EQ(out.at("track").as<Track3D>().points.size(), 2u);
 }
 
 TEST(TruthEventTrack, WithoutGroundTruthSaysSo) {
