@@ -37,15 +37,21 @@ class BeliefGuided : public ViewGenerator {
   static StageSpec spec();
   void configure(const Params& params, Context& ctx) override;
   ViewList generate(const ViewRequest& request, Context& ctx) override;
-  /// The candidate poses before feasibility checks, in the order they are tried.
-  std::vector<Pose> candidates(const Belief& b) const;
+  /// The candidate poses before feasibility checks, in the order they are tried;
+  /// with a map, per region those looking away from the base (reachable) with a
+  /// clear line of sight to the region first.
+  std::vector<Pose> candidates(const Belief& b, const Map* map = nullptr) const;
 
  private:
   Feasibility f_;
   double block_ = 0.06;
   int regions_ = 3;
-  std::vector<double> radii_{0.3, 0.4}, elevations_{40, 60, 80};
-  int azimuths_ = 8;
+  // High and far enough that the camera and gripper mostly sit above the
+  // workspace, where unknown space does not block them (the observation pose is
+  // 0.5 m from its look-at point, 53 deg up); lower views mostly put the gripper
+  // into unknown space and fail the driver's check.
+  std::vector<double> radii_{0.4, 0.5}, elevations_{35, 50, 65, 80};
+  int azimuths_ = 12;
 };
 
 class TargetSphere : public ViewGenerator {
