@@ -9,7 +9,7 @@ add_executable(framework_tests
   cli_test.cpp
 )
 target_link_libraries(framework_tests PRIVATE bcse_core GTest::gtest GTest::gtest_main)
-add_dependencies(framework_tests fixture_good fixture_wrong_abi fixture_wrong_fingerprint fixture_no_entry
+add_dependencies(framework_tests fixture_good fixture_wrong_abi fixture_abi_2 fixture_wrong_fingerprint fixture_no_entry
   fixture_duplicate fixture_throwing_register)
 if(TARGET bcse)
   add_dependencies(framework_tests bcse)

@@ -44,6 +44,16 @@ TEST(Loader, WrongAbiVersionIsRejectedBeforeAnyCall) {
   EXPECT_TRUE(reg.types().empty());
 }
 
+TEST(Loader, PluginBuiltAgainstAbi2IsRejected) {
+  static_assert(BCSE_ABI_VERSION == 3u, "ABI 3: GraspGenerator::generate(GraspRequest), RobotDriver::check_grasp");
+  Registry reg;
+  std::string e = load_error("abi_2", reg);
+  EXPECT_NE(e.find("plugin ABI version 2, but this core speaks version 3; rebuild the plugin against this SDK"),
+            std::string::npos)
+      << e;
+  EXPECT_TRUE(reg.types().empty());
+}
+
 TEST(Loader, WrongFingerprintIsRejected) {
   Registry reg;
   std::string e = load_error("wrong_fingerprint", reg);

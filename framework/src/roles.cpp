@@ -169,15 +169,32 @@ void ViewScorer::run(std::string_view op, Io& io, Context& ctx) {
 
 // ---- grasps
 std::vector<OpSpec> GraspGenerator::role_ops() {
-  return {{"generate", "grasps associated with the target",
+  return {{"generate", "grasps associated with the target, checked for a feasible motion (nothing moves)",
            {in_port("map", "Map", "map"), in_port("target", "Point3", "action point p*"),
-            out_port("grasps", "GraspList", "grasps, best first"),
-            out_port("complete", "bool", "target geometry is complete enough")}}};
+            in_port("box", "OrientedBox3", "target box: association inside it (the Breyer baseline)", true),
+            in_port("frame", "RgbdFrame", "the latest view (for a fine local map around p*)", true),
+            in_port("may_refine", "bool", "whether a refinement view may be requested (unbound: true)", true),
+            out_port("grasps", "GraspList", "grasps associated with the target, best first"),
+            out_port("plan", "GraspList", "the first feasible grasp alone (empty when none): what robot.grasp executes"),
+            out_port("feasible", "bool", "a feasible grasp was found"),
+            out_port("refine", "bool", "a target-centred refinement view is requested"),
+            out_port("view", "ViewCandidate", "the refinement view (meaningful when refine)"),
+            out_port("complete", "bool", "target geometry is complete enough"),
+            out_port("reason", "string", "why there is no plan (abstention) or why a view is requested")}}};
 }
 void GraspGenerator::run(std::string_view op, Io& io, Context& ctx) {
   if (op != "generate") unknown_op(role, op);
-  GraspProposal p = generate(io.in<Map>("map"), io.in<Vec3>("target"), ctx);
+  const bool* may_refine = io.in_opt<bool>("may_refine");
+  const GraspRequest request{io.in<Map>("map"), io.in<Vec3>("target"), io.in_opt<OrientedBox3>("box"),
+                             io.in_opt<RgbdFrame>("frame"), may_refine ? *may_refine : true};
+  GraspProposal p = generate(request, ctx);
+  if (p.plan && p.refine) throw std::logic_error("grasp generator returned both a plan and a refinement view");
+  io.out("feasible", p.plan.has_value());
+  io.out("plan", p.plan ? GraspList{*p.plan} : GraspList{});
+  io.out("refine", p.refine.has_value());
+  io.out("view", p.refine.value_or(ViewCandidate{}));
   io.out("complete", p.complete);
+  io.out("reason", std::move(p.reason));
   io.out("grasps", std::move(p.grasps));
 }
 
@@ -190,6 +207,10 @@ PortSpec collision_port() {
   return out_port("collision", "bool", "the motion stopped at an unexpected contact (the arm is stopped)");
 }
 }  // namespace
+
+MotionResult RobotDriver::check_grasp(const Grasp&, const Map*, Context&) {
+  return {false, "refused: this robot driver offers no grasp planning check"};
+}
 
 std::vector<OpSpec> RobotDriver::role_ops() {
   return {

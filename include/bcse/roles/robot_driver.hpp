@@ -59,6 +59,11 @@ class BCSE_API RobotDriver : public Stage {
   virtual MotionResult move_joints(const std::vector<JointVector>& path, const Map* map, Context& ctx) = 0;
   /// Approach, close, lift, hold; planned against `map` (may be nullptr).
   virtual GraspResult grasp(const Grasp& grasp, const Map* map, Context& ctx) = 0;
+  /// Whether grasp() would find a feasible plan for the grasp's whole motion
+  /// (IK and collision-free paths for pre-grasp, approach and lift) against the
+  /// arm, the table and `map`: a check only, nothing moves. Grasp generators
+  /// call it in rank order. A driver without planning refuses (the default).
+  virtual MotionResult check_grasp(const Grasp& grasp, const Map* map, Context& ctx);
   virtual JointVector joints(Context& ctx) = 0;
   /// Ground truth of the current episode, or nullptr (real robot, replay).
   virtual const GroundTruth* ground_truth() const { return nullptr; }

@@ -374,24 +374,17 @@ std::optional<SimRobotDriver::GraspPlan> SimRobotDriver::plan_grasp(const Grasp&
   return plan;
 }
 
-GraspResult SimRobotDriver::grasp(const Grasp& requested, const Map* map, Context& ctx) {
-  if (stopped_) return {false, false, kStopped};
-  if (!(requested.width > 0) || requested.width > gripper_.max_opening) {
-    return {false, false,
-            "refused: opening " + mm(requested.width) + " mm is outside (0, " + mm(gripper_.max_opening) + "] mm"};
-  }
-  // The whole grasp is planned before anything moves: pre-grasp, approach, lift.
+std::optional<SimRobotDriver::GraspPlan> SimRobotDriver::plan_either(const Grasp& requested, const Map* map, Grasp& g,
+                                                                     std::string& first_reason, Context& ctx) {
   // A parallel-jaw grasp turned half a turn about its approach is the same grasp.
   Grasp flipped = requested;
   flipped.T_base_grasp.linear() = requested.T_base_grasp.linear() * Eigen::AngleAxisd(std::numbers::pi, Vec3::UnitZ()).toRotationMatrix();
-  std::string reason, first_reason;
-  std::optional<GraspPlan> plan;
-  Grasp g = requested;
+  std::string reason;
   for (const Grasp& candidate : {requested, flipped}) {
-    plan = plan_grasp(candidate, map, reason);
+    auto plan = plan_grasp(candidate, map, reason);
     if (plan) {
       g = candidate;
-      break;
+      return plan;
     }
     if (first_reason.empty()) first_reason = reason;
     const Vec3 t = candidate.T_base_grasp.translation(), a = candidate.T_base_grasp.linear().col(2),
@@ -402,6 +395,34 @@ GraspResult SimRobotDriver::grasp(const Grasp& requested, const Map* map, Contex
       << a.z() << ") closing (" << y.x() << ", " << y.y() << ", " << y.z() << "): " << reason;
     ctx.log(LogLevel::Debug, s.str());
   }
+  return std::nullopt;
+}
+
+namespace {
+std::string opening_refusal(const Grasp& g, const robot::GripperSpec& gripper) {
+  if (g.width > 0 && g.width <= gripper.max_opening) return {};
+  return "refused: opening " + mm(g.width) + " mm is outside (0, " + mm(gripper.max_opening) + "] mm";
+}
+}  // namespace
+
+bcse::MotionResult SimRobotDriver::check_grasp(const Grasp& requested, const Map* map, Context& ctx) {
+  if (stopped_) return {false, kStopped};
+  if (auto r = opening_refusal(requested, gripper_); !r.empty()) return {false, r};
+  const double gripper_value = checker_->gripper_value();
+  Grasp g = requested;
+  std::string reason;
+  const bool ok = plan_either(requested, map, g, reason, ctx).has_value();
+  checker_->set_gripper_value(gripper_value);  // a check leaves the arm's planning state as it was
+  return {ok, ok ? std::string() : reason};
+}
+
+GraspResult SimRobotDriver::grasp(const Grasp& requested, const Map* map, Context& ctx) {
+  if (stopped_) return {false, false, kStopped};
+  if (auto r = opening_refusal(requested, gripper_); !r.empty()) return {false, false, r};
+  // The whole grasp is planned before anything moves: pre-grasp, approach, lift.
+  std::string first_reason;
+  Grasp g = requested;
+  const std::optional<GraspPlan> plan = plan_either(requested, map, g, first_reason, ctx);
   if (!plan) return {false, false, first_reason};
   checker_->set_gripper_value(model_->gripper_value_for_width(g.width));
 

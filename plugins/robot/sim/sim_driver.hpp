@@ -34,6 +34,7 @@ class SimRobotDriver final : public RobotDriver {
   bcse::MotionResult move_camera(const Pose& T_base_camera, const Map* map, Context& ctx) override;
   bcse::MotionResult move_joints(const std::vector<JointVector>& path, const Map* map, Context& ctx) override;
   GraspResult grasp(const Grasp& grasp, const Map* map, Context& ctx) override;
+  bcse::MotionResult check_grasp(const Grasp& grasp, const Map* map, Context& ctx) override;
   JointVector joints(Context& ctx) override;
   const GroundTruth* ground_truth() const override { return ground_truth_.get(); }
 
@@ -48,6 +49,9 @@ class SimRobotDriver final : public RobotDriver {
     robot::MotionResult pre, approach, lift;
   };
   std::optional<GraspPlan> plan_grasp(const Grasp& g, const Map* map, std::string& reason);
+  /// plan_grasp for the grasp or its half-turn twin; `g` is the one planned.
+  std::optional<GraspPlan> plan_either(const Grasp& requested, const Map* map, Grasp& g, std::string& first_reason,
+                                       Context& ctx);
   /// The planning scene: the table, and the map's cells (less those in `ignore`).
   void use_planning_scene(const Map* map, const std::vector<OrientedBox3>& ignore = {});
   /// Planning-checker allowances: the arm's links through unknown map space
