@@ -19,6 +19,8 @@ PKGS=(
   libcpp-httplib-dev libssl-dev
   # images and point tracking (inside the plugins that need them)
   libopencv-dev
+  # grasp_generator.antipodal: clouds, neighbourhoods, normals (only inside its sampler.cpp)
+  libpcl-dev
   # bcse bench: plots, and the test that renders its index.html
   python3-matplotlib chromium
 )

@@ -1,0 +1,41 @@
+# grasp_generator.antipodal: PCL (cloud, neighbourhoods, normals) stays inside
+# sampler.cpp; the gripper comes from the arm's URDF through bcse_robot.
+if(NOT TARGET bcse_robot)
+  message(STATUS "plugins/grasp/antipodal: skipped (needs the robot component)")
+  return()
+endif()
+find_package(PCL 1.13 QUIET COMPONENTS common kdtree search features segmentation)
+if(NOT PCL_FOUND)
+  message(STATUS "plugins/grasp/antipodal: skipped (libpcl-dev not found; tools/deps.sh installs it)")
+  return()
+endif()
+bcse_add_plugin(bcse_grasp_antipodal
+  SOURCES plugin.cpp antipodal.cpp fine_map.cpp sampler.cpp picture.cpp
+  LIBRARIES bcse_robot)
+# PCL's headers and libraries only for the file that uses them.
+# (as system headers, and never /usr/include itself, which would break #include_next).
+set(pcl_flags)
+foreach(dir ${PCL_INCLUDE_DIRS})
+  if(NOT dir STREQUAL "/usr/include")
+    list(APPEND pcl_flags "-isystem" "${dir}")
+  endif()
+endforeach()
+set_source_files_properties(sampler.cpp PROPERTIES COMPILE_OPTIONS "${pcl_flags}")
+target_link_libraries(bcse_grasp_antipodal_objects PRIVATE ${PCL_LIBRARIES})
+if(BCSE_BUILD_TESTS)
+  # The driver and the map are the shipped modules, opened by the framework's loader.
+  bcse_add_plugin_test(grasp_antipodal_test PLUGIN bcse_grasp_antipodal SOURCES antipodal_test.cpp LABELS slow)
+  target_compile_definitions(grasp_antipodal_test PRIVATE
+    BCSE_GRASP_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/test_scenes"
+    BCSE_SIM_MODULE="$<TARGET_FILE:bcse_robot_sim>" BCSE_TSDF_MODULE="$<TARGET_FILE:bcse_mapping_tsdf>")
+  add_dependencies(grasp_antipodal_test bcse_robot_sim bcse_mapping_tsdf)
+endif()
+if(BCSE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_grasp_antipodal bench_antipodal.cpp)
+  target_link_libraries(bench_grasp_antipodal PRIVATE bcse_grasp_antipodal_objects benchmark::benchmark)
+  target_compile_definitions(bench_grasp_antipodal PRIVATE
+    BCSE_GRASP_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/test_scenes" BCSE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+    BCSE_SIM_MODULE="$<TARGET_FILE:bcse_robot_sim>" BCSE_TSDF_MODULE="$<TARGET_FILE:bcse_mapping_tsdf>")
+  add_dependencies(bench_grasp_antipodal bcse_robot_sim bcse_mapping_tsdf)
+endif()

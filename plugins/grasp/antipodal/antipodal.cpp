@@ -1,0 +1,230 @@
+#include "antipodal.hpp"
+
+#include <bcse/robot/grasp_simulator.hpp>
+#include <bcse/robot/robot_model.hpp>
+#include <bcse/roles/robot_driver.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace bcse::grasp {
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// Fibonacci sphere: evenly spread unit directions, deterministic.
+std::vector<Vec3> sphere_directions(int n) {
+  std::vector<Vec3> out;
+  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / n, r = std::sqrt(1.0 - z * z);
+    out.emplace_back(r * std::cos(golden * i), r * std::sin(golden * i), z);
+  }
+  return out;
+}
+}  // namespace
+
+StageSpec Antipodal::spec() {
+  return {
+      .type = "grasp_generator.antipodal",
+      .description = "antipodal parallel-jaw grasps on a fine local map around p* (friction cone, finger support, "
+                     "collision under the shared policy, NMS over virtual views), associated with the target, the "
+                     "first with a feasible motion as the plan; a target-centred refinement view or abstention",
+      .params = {
+          param_path("urdf", "", "robot URDF with the gripper's links; empty: the project's arm"),
+          param_double("fine_voxel", 0.003, 0.001, 0.02, "voxel of the fine local map around p* (m)"),
+          param_double("fine_size", 0.2, 0.05, 0.5, "side of the fine local map's cube (m)"),
+          param_double("truncation", 0.012, 0.002, 0.1, "truncation of the fine local map (m)"),
+          param_int("virtual_views", 6, 1, 32, "K virtual depth views around p* whose samples are pooled"),
+          param_int("view_pixels", 64, 16, 512, "side of each virtual depth image (px)"),
+          param_double("target_radius", 0.03, 0.005, 0.2, "r: target surface within r of p* (m)"),
+          param_double("friction_cone", 20.0, 1.0, 60.0, "half-angle of the friction cone (deg)"),
+          param_int("seeds", 120, 1, 10000, "contact seeds per virtual view"),
+          param_int("approaches", 8, 1, 36, "gripper orientations about each closing axis"),
+          param_int("min_support", 6, 1, 1000, "observed target points under each finger"),
+          param_double("finger_clearance", 0.01, 0.0, 0.05, "free opening beyond each contact (m)"),
+          param_int("max_checks", 20, 1, 1000, "grasps checked for motion feasibility, in rank order"),
+          param_int("min_target_points", 60, 1, 100000, "fewer target points: geometry incomplete"),
+          param_double("max_unknown", 0.35, 0.0, 1.0, "larger unknown share around the target: geometry incomplete"),
+          param_int("refinements", 1, 0, 8, "target-centred refinement views per episode (each counts as a view)"),
+          param_double("refine_distance", 0.3, 0.1, 1.0, "camera distance of a refinement view from p* (m)"),
+          param_bool("picture", true, "write grasps_<n>.png per call: target surface, candidates by score, the plan"),
+      },
+  };
+}
+
+void Antipodal::configure(const Params& p, Context&) {
+  const std::string urdf = p.get_string("urdf").empty() ? robot::default_robot_urdf() : p.get_string("urdf");
+  const auto model = robot::RobotModel::load(urdf);
+  const robot::GripperSpec g = robot::GripperSpec::from_model(*model);
+  gripper_ = {g.palm_size, g.T_grasp_palm, g.finger_size, g.finger_centre_z, g.max_opening};
+  fine_voxel_ = p.get_double("fine_voxel");
+  fine_size_ = p.get_double("fine_size");
+  truncation_ = p.get_double("truncation");
+  options_.virtual_views = static_cast<int>(p.get_int("virtual_views"));
+  options_.view_pixels = static_cast<int>(p.get_int("view_pixels"));
+  options_.target_radius = p.get_double("target_radius");
+  options_.friction_cone_deg = p.get_double("friction_cone");
+  options_.seeds = static_cast<int>(p.get_int("seeds"));
+  options_.approaches = static_cast<int>(p.get_int("approaches"));
+  options_.min_support = static_cast<int>(p.get_int("min_support"));
+  options_.finger_clearance = p.get_double("finger_clearance");
+  options_.crop_radius = std::min(0.5 * fine_size_, 0.12);
+  max_checks_ = static_cast<int>(p.get_int("max_checks"));
+  min_target_points_ = static_cast<int>(p.get_int("min_target_points"));
+  max_unknown_ = p.get_double("max_unknown");
+  max_refinements_ = static_cast<int>(p.get_int("refinements"));
+  refine_distance_ = p.get_double("refine_distance");
+  picture_ = p.get_bool("picture");
+}
+
+void Antipodal::reset(const EpisodeSpec&, Context& ctx) {
+  fine_.reset();
+  frames_.clear();
+  refinements_ = calls_ = 0;
+  seed_ = ctx.seed();
+  last_ = {};
+}
+
+double Antipodal::unknown_around(const LocalGeometry& geo, const Vec3& p, double support) const {
+  int n = 0, unknown = 0;
+  const double radius = options_.target_radius + 0.02;
+  for (const Vec3& d : sphere_directions(96)) {
+    const Vec3 q = p + radius * d;
+    if (q.z() < support + 0.01) continue;
+    ++n;
+    if (geo.state(q) == Cell::Unknown && geo.policy.workspace.contains(q)) ++unknown;
+  }
+  return n ? double(unknown) / n : 1.0;
+}
+
+std::optional<ViewCandidate> Antipodal::refinement_view(const LocalGeometry& geo, const Vec3& p, double support,
+                                                        Context& ctx) const {
+  RobotDriver* robot = ctx.robot();
+  if (!robot) return std::nullopt;
+  // Unknown directions of the shell around the target: a view on their side sees them.
+  std::vector<Vec3> unknown_dirs;
+  const double radius = options_.target_radius + 0.02;
+  for (const Vec3& d : sphere_directions(96)) {
+    const Vec3 q = p + radius * d;
+    if (q.z() >= support + 0.01 && geo.state(q) == Cell::Unknown) unknown_dirs.push_back(d);
+  }
+  struct Option {
+    ViewCandidate view;
+    int order;
+  };
+  std::vector<Option> options;
+  int order = 0;
+  for (const double el : {40.0, 60.0, 75.0})
+    for (int a = 0; a < 12; ++a, ++order) {
+      const double az = 2 * std::numbers::pi * a / 12;
+      const Vec3 dir(std::cos(el * kDeg) * std::cos(az), std::cos(el * kDeg) * std::sin(az), std::sin(el * kDeg));
+      const Vec3 eye = p + refine_distance_ * dir;
+      // The camera's own cell must be clear (unknown counts as blocked for it).
+      const Cell c = geo.state(eye);
+      if (c == Cell::Occupied || (c == Cell::Unknown && geo.policy.workspace.contains(eye))) continue;
+      ViewCandidate v;
+      v.T_base_camera = look_at(eye, p);
+      for (const Vec3& u : unknown_dirs) v.score += std::max(0.0, u.dot(dir));
+      options.push_back({v, order});
+    }
+  std::stable_sort(options.begin(), options.end(),
+                   [](const Option& a, const Option& b) { return a.view.score > b.view.score; });
+  for (Option& o : options) {
+    if (o.view.score <= 0) break;
+    if (auto q = robot->reach_camera(o.view.T_base_camera, &geo.map, ctx)) {
+      o.view.joints = *q;
+      return o.view;
+    }
+  }
+  return std::nullopt;
+}
+
+GraspProposal Antipodal::generate(const GraspRequest& req, Context& ctx) {
+  ++calls_;
+  const Vec3& p = req.target;
+  // The fine local map around p*, fused from every view this episode has handed in.
+  if (req.frame) {
+    const bool seen = std::any_of(frames_.begin(), frames_.end(), [&](const RgbdFrame& f) {
+      return f.stamp == req.frame->stamp && f.T_base_camera.isApprox(req.frame->T_base_camera);
+    });
+    if (!seen) frames_.push_back(*req.frame);
+  }
+  if (!frames_.empty() && (!fine_ || (fine_->lattice().box().center - p).norm() > 0.25 * fine_size_)) {
+    fine_ = std::make_unique<FineMap>(p, fine_size_, fine_voxel_, truncation_);
+    for (const RgbdFrame& f : frames_) fine_->integrate(f);
+  } else if (fine_ && req.frame && fine_->frames() < int(frames_.size())) {
+    fine_->integrate(frames_.back());
+  }
+
+  const LocalGeometry geo{req.map, fine_.get(), CollisionPolicy{req.map.bounds(), false}};
+  last_ = sample_grasps(geo, p, req.box, gripper_, options_, seed_ ^ (0x9E37ull * calls_));
+  const SampleResult& s = last_;
+
+  GraspProposal out;
+  for (const Candidate& c : s.ranked) out.grasps.push_back(c.grasp);
+  const double unknown = unknown_around(geo, p, s.support_height);
+  out.complete = int(s.target.size()) >= min_target_points_ && unknown <= max_unknown_;
+  const bool may_refine = req.may_refine && refinements_ < max_refinements_;
+  std::ostringstream why;
+
+  const auto try_refine = [&](const std::string& because) {
+    if (!may_refine) return false;
+    if (auto v = refinement_view(geo, p, s.support_height, ctx)) {
+      out.refine = *v;
+      ++refinements_;
+      out.reason = "refinement view requested: " + because;
+      return true;
+    }
+    return false;
+  };
+
+  if (s.target.empty()) {
+    out.reason = "abstain: no observed surface within " + std::to_string(int(std::lround(options_.target_radius * 1000))) +
+                 " mm of p* (the target is unobserved)";
+    picture(out, p, ctx);
+    return out;
+  }
+  std::ostringstream geometry;
+  geometry << s.target.size() << " target points, " << std::lround(unknown * 100) << "% unknown around the target";
+  if (!out.complete && try_refine("incomplete target geometry (" + geometry.str() + ")")) {
+    picture(out, p, ctx);
+    return out;
+  }
+
+  RobotDriver* robot = ctx.robot();
+  std::string first_refusal;
+  int checked = 0;
+  if (robot) {
+    for (const Grasp& g : out.grasps) {
+      if (checked++ >= max_checks_) break;
+      const MotionResult r = robot->check_grasp(g, &req.map, ctx);
+      if (r.ok) {
+        out.plan = g;
+        break;
+      }
+      if (first_refusal.empty()) first_refusal = r.reason;
+    }
+  }
+  if (out.plan) {
+    out.reason = "grasp " + std::to_string(checked) + " of " + std::to_string(out.grasps.size()) + " is feasible (" +
+                 geometry.str() + ")";
+  } else if (out.grasps.empty()) {
+    why << "no collision-free antipodal grasp on the target surface (" << geometry.str() << "; " << s.seeds
+        << " seeds, " << s.pairs << " antipodal pairs, " << s.one_sided << " seeds with an unobserved far side)";
+    if (!try_refine(why.str())) out.reason = "abstain: " + why.str();
+  } else if (!robot) {
+    out.reason = "abstain: no robot driver to check the grasps' motion";
+  } else {
+    why << "none of the first " << std::min<int>(max_checks_, int(out.grasps.size())) << " of " << out.grasps.size()
+        << " grasps has a feasible motion (first: " << first_refusal << ")";
+    if (!try_refine(why.str())) out.reason = "abstain: " + why.str();
+  }
+  ctx.log(LogLevel::Info, "grasp_generator.antipodal: " + out.reason);
+  picture(out, p, ctx);
+  return out;
+}
+
+}  // namespace bcse::grasp

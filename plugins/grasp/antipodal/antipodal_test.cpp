@@ -1,0 +1,142 @@
+// grasp_generator.antipodal in the simulated world: the sim driver and the TSDF
+// backend are loaded as the shipped modules; the test plays the reasoner (p* is
+// the target's visible pixel nearest its mask's middle, lifted with depth) and
+// the program (plan -> grasp, refine -> move, observe, integrate, regenerate).
+#include "test_episode.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <unistd.h>
+
+using namespace bcse;
+namespace fs = std::filesystem;
+
+namespace {
+
+using namespace bcse::grasp::testing_support;
+
+bool is_target(const std::string& target, const std::string& grasped) {
+  if (grasped.empty()) return false;
+  if (target.find('.') == std::string::npos) return grasped.substr(0, grasped.find('.')) == target;
+  return grasped == target;
+}
+
+void lifts_in_nine_of_ten(const std::string& scene) {
+  int lifted = 0;
+  std::string log;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    Episode e(scene, seed);
+    const std::string target = e.driver.ground_truth()->target();
+    const Outcome o = e.run();
+    EXPECT_TRUE(o.collided.empty()) << scene << " seed " << seed << ": " << o.collided;
+    if (o.lifted && is_target(target, o.grasped)) ++lifted;
+    log += "seed " + std::to_string(seed) + ": " + (o.grasped.empty() ? "-" : o.grasped) + " (" + o.reason + ")\n";
+  }
+  EXPECT_GE(lifted, 9) << scene << "\n" << log;
+}
+
+}  // namespace
+
+TEST(Antipodal, LiftsABox) { lifts_in_nine_of_ten("single_box.yaml"); }
+TEST(Antipodal, LiftsACylinder) { lifts_in_nine_of_ten("single_cylinder.yaml"); }
+TEST(Antipodal, LiftsASphere) { lifts_in_nine_of_ten("single_sphere.yaml"); }
+TEST(Antipodal, LiftsAMugByItsHandle) { lifts_in_nine_of_ten("single_mug.yaml"); }
+TEST(Antipodal, LiftsThePearMesh) { lifts_in_nine_of_ten("single_pear.yaml"); }
+
+TEST(Antipodal, FlowerByItsStemIsLiftedOrAbstainedNeverClosedOnAir) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    Episode e("single_flower.yaml", seed);
+    const Outcome o = e.run();
+    EXPECT_TRUE(o.abstained || (o.lifted && o.grasped == "flower.stem"))
+        << "seed " << seed << ": grasped '" << o.grasped << "': " << o.reason;
+    if (o.abstained) {
+      EXPECT_NE(o.reason.find("abstain: "), std::string::npos) << o.reason;
+    }
+    EXPECT_EQ(o.reason.find("closed on air"), std::string::npos) << o.reason;
+  }
+}
+
+TEST(Antipodal, ClutterNeverCollidesWithOrGraspsANeighbour) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    Episode e("clutter.yaml", seed);
+    const Outcome o = e.run();
+    EXPECT_TRUE(o.collided.empty()) << "seed " << seed << ": " << o.collided;
+    EXPECT_TRUE(o.grasped.empty() || o.grasped == "can") << "seed " << seed << ": grasped " << o.grasped;
+    EXPECT_TRUE(o.lifted || o.abstained) << "seed " << seed << ": " << o.reason;
+  }
+}
+
+TEST(Antipodal, TargetSeenFromOneSideAsksForARefinementView) {
+  Episode e("single_cylinder.yaml", 1);
+  WithRobot ctx(e.grasp_h.context(), &e.driver);
+  const GraspProposal p = e.grasps.generate({*e.map, e.p_star, nullptr, &e.frame, true}, ctx);
+  EXPECT_FALSE(p.complete) << p.reason;
+  ASSERT_TRUE(p.refine.has_value()) << p.reason;
+  EXPECT_FALSE(p.plan.has_value());
+  EXPECT_NE(p.reason.find("refinement view requested"), std::string::npos) << p.reason;
+  // The view looks at p* and the arm reaches it.
+  const Vec3 to_target = (e.p_star - p.refine->T_base_camera.translation()).normalized();
+  EXPECT_GT(to_target.dot(p.refine->T_base_camera.linear().col(2)), 0.999);
+  EXPECT_FALSE(p.refine->joints.empty());
+  // Without budget left it plans or abstains, never asks.
+  Episode f("single_cylinder.yaml", 1);
+  WithRobot ctx2(f.grasp_h.context(), &f.driver);
+  const GraspProposal q = f.grasps.generate({*f.map, f.p_star, nullptr, &f.frame, false}, ctx2);
+  EXPECT_FALSE(q.refine.has_value());
+}
+
+TEST(Antipodal, FullyUnknownTargetAbstainsWithAReason) {
+  Episode e("single_box.yaml", 1);
+  RgbdFrame blind = e.frame;
+  std::fill(blind.depth.data.begin(), blind.depth.data.end(), 0.f);
+  const auto map = e.mapping.create(blind, nullptr, e.mapping_h.context());
+  WithRobot ctx(e.grasp_h.context(), &e.driver);
+  const GraspProposal p = e.grasps.generate({*map, e.p_star, nullptr, &blind, true}, ctx);
+  EXPECT_FALSE(p.plan.has_value());
+  EXPECT_FALSE(p.refine.has_value());
+  EXPECT_TRUE(p.grasps.empty());
+  EXPECT_EQ(p.reason, "abstain: no observed surface within 30 mm of p* (the target is unobserved)");
+}
+
+TEST(Antipodal, CandidatesAreDeterministicForASeed) {
+  const auto grasps_of = [](std::uint64_t seed) {
+    Episode e("single_box.yaml", 1);  // same scene and render noise
+    auto h = bcse::testing::StageHarness::of<grasp::Antipodal>({}, seed);
+    auto& g = dynamic_cast<grasp::Antipodal&>(h.stage());
+    WithRobot ctx(h.context(), nullptr);
+    return g.generate({*e.map, e.p_star, nullptr, &e.frame, false}, ctx).grasps;
+  };
+  const GraspList a = grasps_of(7), b = grasps_of(7);
+  ASSERT_FALSE(a.empty());
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_TRUE(a[i].T_base_grasp.matrix() == b[i].T_base_grasp.matrix()) << i;
+    EXPECT_EQ(a[i].width, b[i].width);
+    EXPECT_EQ(a[i].score, b[i].score);
+  }
+}
+
+TEST(Antipodal, BoxAssociationKeepsGraspsOnTheBoxedObject) {
+  Episode e("clutter.yaml", 2);
+  const OrientedBox3 box = e.driver.ground_truth()->target_box();
+  WithRobot ctx(e.grasp_h.context(), &e.driver);
+  const GraspProposal p = e.grasps.generate({*e.map, e.p_star, &box, &e.frame, false}, ctx);
+  for (const Grasp& g : p.grasps) {
+    OrientedBox3 grown = box;
+    grown.extents.array() += 0.02;
+    EXPECT_TRUE(grown.contains(g.T_base_grasp.translation())) << g.T_base_grasp.translation().transpose();
+  }
+}
+
+TEST(Antipodal, WritesTheEpisodePicture) {
+  Episode e("single_box.yaml", 1);
+  const fs::path out = fs::temp_directory_path() / ("bcse-antipodal-picture-" + std::to_string(getpid()));
+  fs::remove_all(out);
+  WithRobot ctx(e.grasp_h.context(), &e.driver, out);
+  e.grasps.generate({*e.map, e.p_star, nullptr, &e.frame, false}, ctx);
+  EXPECT_TRUE(fs::exists(out / "grasps_1.png"));
+  EXPECT_GT(fs::file_size(out / "grasps_1.png"), 1000u);
+  fs::remove_all(out);
+}

@@ -1,0 +1,360 @@
+#include "sampler.hpp"
+
+#include <pcl/features/normal_3d.h>
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/extract_clusters.h>
+
+#include <algorithm>
+#include <map>
+#include <cmath>
+#include <numbers>
+
+namespace bcse::grasp {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// splitmix64: bit-exact across platforms, unlike std distributions.
+struct Rng {
+  std::uint64_t s;
+  std::uint64_t next() {
+    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+};
+
+}  // namespace
+
+Pose look_at(const Vec3& eye, const Vec3& target) {
+  // Optical frame: z forward, x right, y down (image rows go down the world).
+  const Vec3 z = (target - eye).normalized();
+  const Vec3 up = std::abs(z.z()) > 0.99 ? Vec3(1, 0, 0) : Vec3(0, 0, 1);
+  const Vec3 x = z.cross(up).normalized();
+  Pose T = Pose::Identity();
+  T.linear().col(0) = x;
+  T.linear().col(1) = z.cross(x);
+  T.linear().col(2) = z;
+  T.translation() = eye;
+  return T;
+}
+
+namespace {
+
+Vec3 any_perpendicular(const Vec3& a) {
+  const Vec3 h = std::abs(a.z()) < 0.9 ? Vec3(0, 0, 1) : Vec3(1, 0, 0);
+  return a.cross(h).normalized();
+}
+
+double angle_between(const Mat3& A, const Mat3& B) {
+  const double c = std::clamp(((A.transpose() * B).trace() - 1.0) / 2.0, -1.0, 1.0);
+  return std::acos(c);
+}
+
+enum Label : std::uint8_t { Plane, TargetObject, Other };
+
+}  // namespace
+
+Cell LocalGeometry::state(const Vec3& p) const {
+  if (fine && fine->contains(p)) {
+    const Cell c = fine->state(p);
+    if (c != Cell::Unknown) return c;
+  }
+  return map.state(p);
+}
+
+std::optional<double> LocalGeometry::sdf(const Vec3& p) const {
+  if (fine && fine->contains(p)) {
+    if (auto s = fine->sdf_smooth(p)) return s;
+    if (auto s = fine->sdf(p)) return s;
+  }
+  return map.tsdf(p);
+}
+
+bool LocalGeometry::blocks(const Vec3& p) const { return policy.blocks(state(p), p, BodyKind::Gripper); }
+
+bool gripper_clear(const LocalGeometry& geo, const GripperGeometry& gr, const Grasp& g, double* clearance) {
+  const Pose& T = g.T_base_grasp;
+  double min_sdf = 0.01;
+  const auto box_clear = [&](const Pose& T_box, const Vec3& size, double spacing, bool measure) {
+    const Eigen::Vector3i n = (size / spacing).array().ceil().cast<int>().max(1).matrix();
+    for (int i = 0; i <= n.x(); ++i)
+      for (int j = 0; j <= n.y(); ++j)
+        for (int k = 0; k <= n.z(); ++k) {
+          const Vec3 l(size.x() * (double(i) / n.x() - 0.5), size.y() * (double(j) / n.y() - 0.5),
+                       size.z() * (double(k) / n.z() - 0.5));
+          const Vec3 p = T_box * l;
+          if (geo.blocks(p)) return false;
+          if (measure)
+            if (auto s = geo.sdf(p)) min_sdf = std::min(min_sdf, std::max(0.0, *s));
+        }
+    return true;
+  };
+  for (const double side : {-1.0, 1.0}) {
+    Pose F = T;
+    F.translation() = T * Vec3(0, side * (0.5 * g.width + 0.5 * gr.finger_size.y()), gr.finger_centre_z);
+    if (!box_clear(F, gr.finger_size, 0.004, true)) return false;
+  }
+  if (!box_clear(T * gr.T_grasp_palm, gr.palm_size, 0.008, false)) return false;
+  if (clearance) *clearance = min_sdf / 0.01;
+  return true;
+}
+
+SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const OrientedBox3* box,
+                           const GripperGeometry& gr, const SamplerOptions& o, std::uint64_t seed) {
+  SampleResult out;
+  using Cloud = pcl::PointCloud<pcl::PointNormal>;
+  Cloud::Ptr pooled(new Cloud);
+  std::vector<int> view_of;
+
+  // 1. K virtual depth views around p*, each back-projected and given PCL normals
+  //    oriented towards its virtual camera.
+  CameraIntrinsics k;
+  k.width = k.height = o.view_pixels;
+  k.fx = k.fy = 0.5 * o.view_pixels * o.view_distance / o.crop_radius;
+  k.cx = k.cy = 0.5 * o.view_pixels;
+  k.min_depth = 0.01;
+  k.max_depth = o.view_distance + 2 * o.crop_radius;
+  const bool use_fine = geo.fine && geo.fine->frames() > 0 && geo.fine->contains(p_star);
+  for (int v = 0; v < o.virtual_views; ++v) {
+    Vec3 dir(0, 0, 1);
+    if (v > 0) {
+      const double az = 2 * std::numbers::pi * (v - 1) / std::max(1, o.virtual_views - 1), el = 50 * kDeg;
+      dir = Vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    }
+    const Vec3 eye = p_star + o.view_distance * dir;
+    const Pose T = look_at(eye, p_star);
+    const DepthImage d = use_fine ? geo.fine->render_depth(k, T) : geo.map.render_depth(k, T);
+    pcl::PointCloud<pcl::PointXYZ>::Ptr pts(new pcl::PointCloud<pcl::PointXYZ>);
+    for (int y = 0; y < d.height; ++y)
+      for (int x = 0; x < d.width; ++x) {
+        const float z = d.at(x, y);
+        if (!(z > 0)) continue;
+        const Vec3 p = T * k.unproject(x + 0.5, y + 0.5, z);
+        if ((p - p_star).norm() > o.crop_radius) continue;
+        pts->push_back(pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())));
+      }
+    if (pts->size() < 3) continue;
+    pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
+    ne.setInputCloud(pts);
+    ne.setSearchMethod(pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
+    ne.setRadiusSearch(o.normal_radius);
+    ne.setViewPoint(float(eye.x()), float(eye.y()), float(eye.z()));
+    pcl::PointCloud<pcl::Normal> normals;
+    ne.compute(normals);
+    for (std::size_t i = 0; i < pts->size(); ++i) {
+      const auto& n = normals[i];
+      if (!std::isfinite(n.normal_x)) continue;
+      pcl::PointNormal pn;
+      pn.x = (*pts)[i].x, pn.y = (*pts)[i].y, pn.z = (*pts)[i].z;
+      pn.normal_x = n.normal_x, pn.normal_y = n.normal_y, pn.normal_z = n.normal_z;
+      pooled->push_back(pn);
+      view_of.push_back(v);
+    }
+  }
+  const auto P = [&](std::size_t i) { return Vec3((*pooled)[i].x, (*pooled)[i].y, (*pooled)[i].z); };
+  const auto N = [&](std::size_t i) {
+    return Vec3((*pooled)[i].normal_x, (*pooled)[i].normal_y, (*pooled)[i].normal_z).normalized();
+  };
+  out.cloud.reserve(pooled->size());
+  for (std::size_t i = 0; i < pooled->size(); ++i) out.cloud.push_back(P(i));
+  if (pooled->size() < 10) return out;
+
+  // 2. The support plane: the lowest well-populated height of upward-facing
+  //    points below p* (a deterministic histogram rather than RANSAC, whose
+  //    PCL generator is seeded from the clock).
+  constexpr double bin = 0.004;
+  std::map<int, int> hist;
+  for (std::size_t i = 0; i < pooled->size(); ++i)
+    if (N(i).z() > std::cos(12 * kDeg) && P(i).z() < p_star.z() - 0.005) ++hist[int(std::floor(P(i).z() / bin))];
+  out.support_height = -1e9;
+  const int needed = std::max(20, int(pooled->size() / 50));
+  for (const auto& [b, n] : hist)
+    if (n >= needed) {
+      out.support_height = (b + 1) * bin;
+      break;
+    }
+
+  // 3. Connected components above the plane; the target is p*'s component
+  //    within r of p* (or the given box).
+  pcl::PointCloud<pcl::PointXYZ>::Ptr above(new pcl::PointCloud<pcl::PointXYZ>);
+  std::vector<std::size_t> above_index;
+  std::vector<Label> label(pooled->size(), Plane);
+  for (std::size_t i = 0; i < pooled->size(); ++i)
+    if (P(i).z() > out.support_height + 0.004) {
+      above->push_back(pcl::PointXYZ((*pooled)[i].x, (*pooled)[i].y, (*pooled)[i].z));
+      above_index.push_back(i);
+      label[i] = Other;
+    }
+  std::vector<bool> is_target(pooled->size(), false);
+  if (box) {
+    for (std::size_t i : above_index)
+      if (box->contains(P(i))) label[i] = TargetObject, is_target[i] = true;
+  } else if (!above->empty()) {
+    pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
+    tree->setInputCloud(above);
+    pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
+    ec.setClusterTolerance(o.cluster_tolerance);
+    ec.setMinClusterSize(1);
+    ec.setSearchMethod(tree);
+    ec.setInputCloud(above);
+    std::vector<pcl::PointIndices> clusters;
+    ec.extract(clusters);
+    std::vector<int> cluster_of(above->size(), -1);
+    for (std::size_t c = 0; c < clusters.size(); ++c)
+      for (int i : clusters[c].indices) cluster_of[static_cast<std::size_t>(i)] = int(c);
+    std::vector<int> nn(1);
+    std::vector<float> d2(1);
+    const pcl::PointXYZ q(float(p_star.x()), float(p_star.y()), float(p_star.z()));
+    if (tree->nearestKSearch(q, 1, nn, d2) == 1 && d2[0] < 0.02 * 0.02) {
+      const int tc = cluster_of[static_cast<std::size_t>(nn[0])];
+      for (std::size_t j = 0; j < above->size(); ++j)
+        if (cluster_of[j] == tc) {
+          const std::size_t i = above_index[j];
+          label[i] = TargetObject;
+          is_target[i] = (P(i) - p_star).norm() <= o.target_radius;
+        }
+    }
+  }
+  for (std::size_t i = 0; i < pooled->size(); ++i)
+    if (is_target[i]) out.target.push_back(P(i));
+  if (out.target.empty()) return out;
+
+  pcl::KdTreeFLANN<pcl::PointNormal> tree;
+  tree.setInputCloud(pooled);
+
+  // 4. Seeds per virtual view; antipodal partners along axes in the friction cone,
+  //    found by marching the signed distance through the target to its far side.
+  const double cone = o.friction_cone_deg * kDeg;
+  const double step = geo.fine ? geo.fine->lattice().voxel / 3 : geo.map.voxel_size() / 3;
+  const double max_span = gr.max_opening - 2 * 0.004;
+  Rng rng{seed};
+  std::vector<Candidate> pool;
+  std::vector<int> idx;
+  std::vector<float> dist;
+  for (int v = 0; v < o.virtual_views; ++v) {
+    std::vector<std::size_t> seeds;
+    for (std::size_t i = 0; i < pooled->size(); ++i)
+      if (is_target[i] && view_of[i] == v) seeds.push_back(i);
+    for (std::size_t s = seeds.size(); s > 1; --s) std::swap(seeds[s - 1], seeds[rng.next() % s]);  // Fisher-Yates
+    if (int(seeds.size()) > o.seeds) seeds.resize(static_cast<std::size_t>(o.seeds));
+    for (std::size_t si : seeds) {
+      ++out.seeds;
+      const Vec3 p1 = P(si), n1 = N(si);
+      const Vec3 u = any_perpendicular(n1), w = n1.cross(u);
+      bool one_sided = false;
+      for (int a = 0; a < o.axes; ++a) {
+        Vec3 axis = -n1;
+        if (a > 0) {
+          const double phi = 2 * std::numbers::pi * (a - 1) / std::max(1, o.axes - 1);
+          axis = (-n1 * std::cos(0.5 * cone) + std::sin(0.5 * cone) * (std::cos(phi) * u + std::sin(phi) * w)).normalized();
+        }
+        // March: inside (negative or unobserved interior) until observed positive space.
+        std::optional<double> prev;
+        std::optional<Vec3> p2;
+        for (double t = step; t <= max_span; t += step) {
+          const auto sd = geo.sdf(p1 + t * axis);
+          if (sd && *sd > 0 && t > 2 * step) {
+            if (prev && *prev <= 0) p2 = p1 + (t - step * (*sd / (*sd - *prev))) * axis;
+            else one_sided = true;  // came out of unobserved space: the far side was never seen
+            break;
+          }
+          prev = sd;
+        }
+        if (!p2) continue;
+        // The far contact's normal from the cloud (PCL neighbourhood), else none.
+        const pcl::PointNormal q = [&] {
+          pcl::PointNormal r;
+          r.x = float(p2->x()), r.y = float(p2->y()), r.z = float(p2->z());
+          return r;
+        }();
+        if (tree.nearestKSearch(q, 1, idx, dist) != 1 || dist[0] > 0.005 * 0.005) continue;
+        const Vec3 n2 = N(static_cast<std::size_t>(idx[0]));
+        if (std::acos(std::clamp(n1.dot(-axis), -1.0, 1.0)) > cone) continue;
+        if (std::acos(std::clamp(n2.dot(axis), -1.0, 1.0)) > cone) continue;
+        ++out.pairs;
+        const double span = (*p2 - p1).norm();
+        const double width = std::min(gr.max_opening, span + 2 * o.finger_clearance);
+        if (span > max_span) continue;
+        const Vec3 c = 0.5 * (p1 + *p2), y = axis;
+        const Vec3 e1 = any_perpendicular(y), e2 = y.cross(e1);
+        // One neighbourhood per pair holds every pose's closing region.
+        const Vec3 ext(gr.finger_size.x(), width, gr.finger_size.z());
+        pcl::PointNormal qc;
+        qc.x = float(c.x()), qc.y = float(c.y()), qc.z = float(c.z());
+        std::vector<int> near;
+        std::vector<float> near_d2;
+        tree.radiusSearch(qc, 0.5 * ext.norm() + std::abs(gr.finger_centre_z) + 0.012, near, near_d2);
+        for (int r = 0; r < o.approaches; ++r) {
+          const double th = 2 * std::numbers::pi * r / o.approaches;
+          const Vec3 z = std::cos(th) * e1 + std::sin(th) * e2;
+          if (z.z() > o.max_approach_up) continue;
+          for (const double depth : {0.0, 0.012}) {
+            Candidate cand;
+            cand.view = v;
+            Grasp& g = cand.grasp;
+            g.width = width;
+            g.T_base_grasp.linear().col(0) = y.cross(z);
+            g.T_base_grasp.linear().col(1) = y;
+            g.T_base_grasp.linear().col(2) = z;
+            g.T_base_grasp.translation() = c + depth * z;
+            // The closing region: target support under each finger, no neighbour between them.
+            const Vec3 centre = g.T_base_grasp * Vec3(0, 0, gr.finger_centre_z);
+            int left = 0, right = 0;
+            bool near_target = false, neighbour = false;
+            for (int j : near) {
+              const auto ju = static_cast<std::size_t>(j);
+              if (label[ju] == Plane) continue;
+              const Vec3 l = g.T_base_grasp.linear().transpose() * (P(ju) - centre);
+              if ((l.array().abs() > 0.5 * ext.array()).any()) continue;
+              if (label[ju] == Other) {
+                neighbour = true;
+                break;
+              }
+              near_target = near_target || is_target[ju];
+              if (std::abs(l.y()) > 0.5 * span - 0.01) (l.y() < 0 ? left : right)++;
+            }
+            if (neighbour || !near_target || std::min(left, right) < o.min_support) continue;
+            double clearance = 0;
+            if (!gripper_clear(geo, gr, g, &clearance)) continue;
+            cand.support = std::min(left, right);
+            cand.clearance = clearance;
+            cand.approach = std::clamp(-z.z(), 0.0, 1.0);
+            cand.proximity = std::max(0.0, 1.0 - (c - p_star).norm() / (o.target_radius + 0.03));
+            g.score = 0.35 * std::min(1.0, cand.support / 40.0) + 0.2 * cand.clearance + 0.2 * cand.approach +
+                      0.25 * cand.proximity;
+            pool.push_back(cand);
+          }
+        }
+      }
+      if (one_sided) ++out.one_sided;
+    }
+  }
+  out.pooled_candidates = int(pool.size());
+
+  // 5. Non-maximum suppression on pose (a half turn about the approach is the same grasp).
+  std::stable_sort(pool.begin(), pool.end(), [](const Candidate& a, const Candidate& b) { return a.grasp.score > b.grasp.score; });
+  const Mat3 flip = Eigen::AngleAxisd(std::numbers::pi, Vec3::UnitZ()).toRotationMatrix();
+  for (const Candidate& c : pool) {
+    bool duplicate = false;
+    for (const Candidate& k2 : out.ranked) {
+      const Mat3& A = c.grasp.T_base_grasp.linear();
+      const Mat3& B = k2.grasp.T_base_grasp.linear();
+      const double ang = std::min(angle_between(A, B), angle_between(A, B * flip));
+      if ((c.grasp.T_base_grasp.translation() - k2.grasp.T_base_grasp.translation()).norm() < o.nms_distance &&
+          ang < o.nms_angle_deg * kDeg) {
+        duplicate = true;
+        break;
+      }
+    }
+    if (!duplicate) out.ranked.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace bcse::grasp

@@ -1,0 +1,85 @@
+// The antipodal sampler: the target's surface from virtual views of the local
+// geometry, antipodal contact pairs in a friction cone, parallel-jaw poses
+// around each pair, collision and association checks, scores and non-maximum
+// suppression. PCL stays inside sampler.cpp.
+#pragma once
+
+#include "fine_map.hpp"
+
+#include <bcse/collision_policy.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace bcse::grasp {
+
+/// The parallel-jaw gripper in its grasp frame (z approach, y closing), from the URDF.
+struct GripperGeometry {
+  Vec3 palm_size = Vec3::Zero();
+  Pose T_grasp_palm = Pose::Identity();
+  Vec3 finger_size = Vec3::Zero();  ///< x across, y thickness, z along the approach
+  double finger_centre_z = 0;
+  double max_opening = 0;
+};
+
+struct SamplerOptions {
+  int virtual_views = 6;          ///< K rendered views around p*
+  int view_pixels = 64;           ///< side of each square virtual depth image
+  double view_distance = 0.35;    ///< m from p*
+  double crop_radius = 0.12;      ///< m around p*: the local cloud
+  double target_radius = 0.03;    ///< r: target surface within r of p*
+  double friction_cone_deg = 20;  ///< half-angle of the friction cone
+  double normal_radius = 0.01;    ///< m, PCL normal estimation neighbourhood
+  double cluster_tolerance = 0.006;
+  int seeds = 120;                ///< contact seeds per virtual view
+  int axes = 3;                   ///< closing axes per seed inside the cone
+  int approaches = 8;             ///< orientations about the closing axis (as GPD)
+  double finger_clearance = 0.01; ///< m free each side beyond the contacts when open
+  int min_support = 6;            ///< points under each finger (as GPD)
+  double nms_distance = 0.01;     ///< m
+  double nms_angle_deg = 20;
+  double max_approach_up = 0.2;   ///< reject approaches whose z rises more than this (from below)
+};
+
+struct Candidate {
+  Grasp grasp;
+  double support = 0;    ///< points under the weaker finger
+  double clearance = 0;  ///< [0, 1]
+  double approach = 0;   ///< [0, 1], 1 from straight above
+  double proximity = 0;  ///< [0, 1], 1 at p*
+  int view = 0;          ///< virtual view that seeded it
+};
+
+/// The local geometry the sampler queries: the fine map where it has seen, the
+/// search map elsewhere, under the shared collision policy.
+struct LocalGeometry {
+  const Map& map;
+  const FineMap* fine = nullptr;
+  CollisionPolicy policy;
+  std::optional<double> sdf(const Vec3& p) const;
+  bool blocks(const Vec3& p) const;
+  Cell state(const Vec3& p) const;
+};
+
+struct SampleResult {
+  std::vector<Vec3> cloud;          ///< pooled local surface (for the picture)
+  std::vector<Vec3> target;         ///< target surface points
+  std::vector<Candidate> ranked;    ///< after NMS, best first
+  int pooled_candidates = 0;        ///< before NMS (collision- and association-checked)
+  int pairs = 0;                    ///< antipodal contact pairs found
+  int seeds = 0;                    ///< seeds tried
+  int one_sided = 0;                ///< seeds whose opposite side was unobserved
+  double support_height = 0;        ///< the support plane's height under p* (z, base frame)
+};
+
+SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const OrientedBox3* box,
+                           const GripperGeometry& gripper, const SamplerOptions& o, std::uint64_t seed);
+
+/// A camera pose at `eye` looking at `target` (optical frame, image y down the world).
+Pose look_at(const Vec3& eye, const Vec3& target);
+
+/// Whether the gripper at `g` (open to g.width) is clear of the local geometry.
+bool gripper_clear(const LocalGeometry& geo, const GripperGeometry& gripper, const Grasp& g, double* clearance);
+
+}  // namespace bcse::grasp
