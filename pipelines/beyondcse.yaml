@@ -13,8 +13,6 @@
 # most the loop's budget of 16). Views are counted after the initial
 # observation: every executed camera move is one. The driver plans every move
 # against the map (unknown space blocks the gripper inside the workspace).
-# Grasp validation (sub-program grasp_target, grasp_generator.antipodal) may
-# take target-centred refinement views: each counts against view_budget too.
 bcse: 1
 name: beyondcse
 description: Event-conditioned active perception (belief, feasible views, transmittance-aware scoring, Bayesian update) after video reasoning.
@@ -36,13 +34,7 @@ stages:
   grasp_metric:
     plugin: metric.grasp
   grasps:
-    plugin: grasp_generator.antipodal
-  no_grasp:
-    plugin: std.text
-    params: {text: "grasp validation ended without a plan"}
-  not_refined:
-    plugin: std.text
-    params: {text: "abstain: the arm could not take the refinement view"}
+    plugin: grasp.topdown
   mapping:
     plugin: mapping.tsdf
   event_track:
@@ -69,46 +61,6 @@ stages:
   not_moved:
     plugin: std.text
     params: {text: "the arm could not take the best view"}
-
-subprograms:
-  grasp_target:                         # grasp validation: a feasible plan, a refinement view (counts as a view) or abstention
-    in: {map: Map, point: Point3, frame: RgbdFrame, views: int, view_budget: int}
-    out: {views: int, success: bool, reason: string, collision: bool}
-    do:
-      - set: {success: false, collision: false, grasp_done: false}
-      - call: no_grasp.get
-        out: {value: reason}
-      - loop: grasp_validation
-        budget: 4
-        until: grasp_done or collision
-        do:
-          - set: {may_refine: views < view_budget}
-          - call: grasps.generate         # grasps, plan, feasible, refine, view, complete, reason
-            in: {target: point, frame: frame, may_refine: may_refine}
-          - if: feasible
-            then:
-              - set: {grasp_done: true}
-              - call: robot.grasp         # lifted, reason, collision
-                in: {grasps: plan, map: map}
-              - call: grasp_metric.check  # success, grasped
-            else:
-              - if: refine
-                then:
-                  - call: robot.move_camera   # the target-centred refinement view
-                    in: {view: view, map: map}
-                    out: {moved: refined, reason: move_reason}
-                  - if: refined
-                    then:
-                      - set: {views: views + 1}
-                      - call: robot.observe   # frame
-                      - call: mapping.integrate
-                        in: {frame: frame}
-                    else:
-                      - set: {grasp_done: true}
-                      - call: not_refined.get
-                        out: {value: reason}
-                else:
-                  - set: {grasp_done: true}  # abstain: reason says why
 program:
   - set: {views: 0, collision: false, localized: false}
   - call: robot.history                 # video, initial
@@ -139,8 +91,9 @@ program:
         out: {inside: localized}
       - if: valid
         then:
-          - run: grasp_target           # views, success, reason, collision
-            in: {point: point, frame: initial, views: views, view_budget: view_budget}
+          - call: grasps.propose
+          - call: robot.grasp           # lifted, reason, collision
+          - call: grasp_metric.check    # success, grasped
         else:
           - set: {success: false}
           - call: no_point.get
@@ -195,8 +148,9 @@ program:
                         out: {inside: localized}
                       - if: valid
                         then:
-                          - run: grasp_target
-                            in: {point: point, frame: frame, views: views, view_budget: view_budget}
+                          - call: grasps.propose
+                          - call: robot.grasp
+                          - call: grasp_metric.check
                         else:
                           - call: no_point.get
                             out: {value: reason}

@@ -48,7 +48,7 @@ StageSpec Antipodal::spec() {
           param_int("max_checks", 20, 1, 1000, "grasps checked for motion feasibility, in rank order"),
           param_int("min_target_points", 60, 1, 100000, "fewer target points: geometry incomplete"),
           param_double("max_unknown", 0.35, 0.0, 1.0, "larger unknown share around the target: geometry incomplete"),
-          param_int("refinements", 1, 0, 8, "target-centred refinement views per episode (each counts as a view)"),
+          param_int("refinements", 2, 0, 8, "target-centred refinement views per episode (each counts as a view)"),
           param_double("refine_distance", 0.3, 0.1, 1.0, "camera distance of a refinement view from p* (m)"),
           param_bool("picture", true, "write grasps_<n>.png per call: target surface, candidates by score, the plan"),
       },
@@ -117,14 +117,13 @@ std::optional<ViewCandidate> Antipodal::refinement_view(const LocalGeometry& geo
   };
   std::vector<Option> options;
   int order = 0;
-  for (const double el : {40.0, 60.0, 75.0})
+  for (const double el : {75.0, 60.0, 40.0})  // ties go to views from above (into cups, past handles)
     for (int a = 0; a < 12; ++a, ++order) {
       const double az = 2 * std::numbers::pi * a / 12;
       const Vec3 dir(std::cos(el * kDeg) * std::cos(az), std::cos(el * kDeg) * std::sin(az), std::sin(el * kDeg));
       const Vec3 eye = p + refine_distance_ * dir;
-      // The camera's own cell must be clear (unknown counts as blocked for it).
-      const Cell c = geo.state(eye);
-      if (c == Cell::Occupied || (c == Cell::Unknown && geo.policy.workspace.contains(eye))) continue;
+      // Occupied space cannot hold the camera; the arm's path is the driver's check.
+      if (geo.state(eye) == Cell::Occupied) continue;
       ViewCandidate v;
       v.T_base_camera = look_at(eye, p);
       for (const Vec3& u : unknown_dirs) v.score += std::max(0.0, u.dot(dir));
@@ -132,13 +131,16 @@ std::optional<ViewCandidate> Antipodal::refinement_view(const LocalGeometry& geo
     }
   std::stable_sort(options.begin(), options.end(),
                    [](const Option& a, const Option& b) { return a.view.score > b.view.score; });
+  int tried = 0;
   for (Option& o : options) {
-    if (o.view.score <= 0) break;
+    ++tried;
     if (auto q = robot->reach_camera(o.view.T_base_camera, &geo.map, ctx)) {
       o.view.joints = *q;
       return o.view;
     }
   }
+  ctx.log(LogLevel::Info, "grasp_generator.antipodal: none of " + std::to_string(tried) +
+                              " target-centred views is reachable");
   return std::nullopt;
 }
 
@@ -170,14 +172,19 @@ GraspProposal Antipodal::generate(const GraspRequest& req, Context& ctx) {
   const bool may_refine = req.may_refine && refinements_ < max_refinements_;
   std::ostringstream why;
 
+  std::string no_refine;
   const auto try_refine = [&](const std::string& because) {
-    if (!may_refine) return false;
+    if (!may_refine) {
+      no_refine = req.may_refine ? "; refinement views used up" : "; view budget spent";
+      return false;
+    }
     if (auto v = refinement_view(geo, p, s.support_height, ctx)) {
       out.refine = *v;
       ++refinements_;
       out.reason = "refinement view requested: " + because;
       return true;
     }
+    no_refine = ctx.robot() ? "; no target-centred view is reachable" : "; no robot driver for a refinement view";
     return false;
   };
 
@@ -212,15 +219,19 @@ GraspProposal Antipodal::generate(const GraspRequest& req, Context& ctx) {
     out.reason = "grasp " + std::to_string(checked) + " of " + std::to_string(out.grasps.size()) + " is feasible (" +
                  geometry.str() + ")";
   } else if (out.grasps.empty()) {
-    why << "no collision-free antipodal grasp on the target surface (" << geometry.str() << "; " << s.seeds
-        << " seeds, " << s.pairs << " antipodal pairs, " << s.one_sided << " seeds with an unobserved far side)";
-    if (!try_refine(why.str())) out.reason = "abstain: " + why.str();
+    why << "no collision-free grasp on the target surface (" << geometry.str() << "; " << s.seeds << " seeds, "
+        << s.pairs << " antipodal pairs, " << s.one_sided << " seeds with an axis to an unobserved far side; poses "
+        << "rejected: " << s.rejected_neighbour << " neighbour between the fingers, " << s.rejected_support
+        << " too little target under a finger, " << s.rejected_collision << " fingers or palm in the map:";
+    for (const auto& [what, n] : s.blocked_by) why << " " << n << " " << what;
+    why << ")";
+    if (!try_refine(why.str())) out.reason = "abstain: " + why.str() + no_refine;
   } else if (!robot) {
     out.reason = "abstain: no robot driver to check the grasps' motion";
   } else {
     why << "none of the first " << std::min<int>(max_checks_, int(out.grasps.size())) << " of " << out.grasps.size()
         << " grasps has a feasible motion (first: " << first_refusal << ")";
-    if (!try_refine(why.str())) out.reason = "abstain: " + why.str();
+    if (!try_refine(why.str())) out.reason = "abstain: " + why.str() + no_refine;
   }
   ctx.log(LogLevel::Info, "grasp_generator.antipodal: " + out.reason);
   picture(out, p, ctx);

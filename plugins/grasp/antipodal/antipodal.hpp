@@ -39,7 +39,7 @@ class Antipodal final : public GraspGenerator {
   GripperGeometry gripper_;
   SamplerOptions options_;
   double fine_voxel_ = 0.003, fine_size_ = 0.2, truncation_ = 0.012;
-  int min_target_points_ = 60, max_checks_ = 20, max_refinements_ = 1;
+  int min_target_points_ = 60, max_checks_ = 20, max_refinements_ = 2;
   double max_unknown_ = 0.35, refine_distance_ = 0.3;
   bool picture_ = true;
 

@@ -78,7 +78,7 @@ std::optional<double> LocalGeometry::sdf(const Vec3& p) const {
 
 bool LocalGeometry::blocks(const Vec3& p) const { return policy.blocks(state(p), p, BodyKind::Gripper); }
 
-bool gripper_clear(const LocalGeometry& geo, const GripperGeometry& gr, const Grasp& g, double* clearance) {
+bool gripper_clear(const LocalGeometry& geo, const GripperGeometry& gr, const Grasp& g, double* clearance, std::string* why) {
   const Pose& T = g.T_base_grasp;
   double min_sdf = 0.01;
   const auto box_clear = [&](const Pose& T_box, const Vec3& size, double spacing, bool measure) {
@@ -89,7 +89,12 @@ bool gripper_clear(const LocalGeometry& geo, const GripperGeometry& gr, const Gr
           const Vec3 l(size.x() * (double(i) / n.x() - 0.5), size.y() * (double(j) / n.y() - 0.5),
                        size.z() * (double(k) / n.z() - 0.5));
           const Vec3 p = T_box * l;
-          if (geo.blocks(p)) return false;
+          if (geo.blocks(p)) {
+            if (why) *why = (geo.state(p) == Cell::Occupied ? "occupied" : "unknown") +
+                            std::string(geo.fine && geo.fine->contains(p) && geo.fine->state(p) != Cell::Unknown ? " (fine)" : " (map)") +
+                            (measure ? " finger" : " palm");
+            return false;
+          }
           if (measure)
             if (auto s = geo.sdf(p)) min_sdf = std::min(min_sdf, std::max(0.0, *s));
         }
@@ -235,6 +240,47 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
   const double max_span = gr.max_opening - 2 * 0.004;
   Rng rng{seed};
   std::vector<Candidate> pool;
+  // Checks and scores one pose: target support under each finger, a target point
+  // and no neighbour between the fingers, fingers and palm clear of the map.
+  const auto consider = [&](Grasp g, double span, const std::vector<int>& near, int view, double weight) {
+    const Vec3 ext(gr.finger_size.x(), g.width, gr.finger_size.z());
+    const Vec3 centre = g.T_base_grasp * Vec3(0, 0, gr.finger_centre_z);
+    int left = 0, right = 0;
+    bool near_target = false;
+    for (int j : near) {
+      const auto ju = static_cast<std::size_t>(j);
+      if (label[ju] == Plane) continue;
+      const Vec3 l = g.T_base_grasp.linear().transpose() * (P(ju) - centre);
+      if ((l.array().abs() > 0.5 * ext.array()).any()) continue;
+      if (label[ju] == Other) {
+        ++out.rejected_neighbour;
+        return;
+      }
+      near_target = near_target || is_target[ju];
+      if (std::abs(l.y()) > 0.5 * span - 0.01) (l.y() < 0 ? left : right)++;
+    }
+    if (!near_target || std::min(left, right) < o.min_support) {
+      ++out.rejected_support;
+      return;
+    }
+    Candidate cand;
+    cand.view = view;
+    std::string why;
+    if (!gripper_clear(geo, gr, g, &cand.clearance, &why)) {
+      ++out.rejected_collision;
+      ++out.blocked_by[why];
+      return;
+    }
+    const Vec3 z = g.T_base_grasp.linear().col(2);
+    cand.support = std::min(left, right);
+    cand.approach = std::clamp(-z.z(), 0.0, 1.0);
+    const Vec3 mid = g.T_base_grasp.translation();
+    cand.proximity = std::max(0.0, 1.0 - (mid - p_star).norm() / (o.target_radius + 0.03));
+    g.score = weight * (0.35 * std::min(1.0, cand.support / 40.0) + 0.2 * cand.clearance + 0.2 * cand.approach +
+                        0.25 * cand.proximity);
+    cand.grasp = g;
+    pool.push_back(cand);
+  };
   std::vector<int> idx;
   std::vector<float> dist;
   for (int v = 0; v < o.virtual_views; ++v) {
@@ -254,19 +300,31 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
           const double phi = 2 * std::numbers::pi * (a - 1) / std::max(1, o.axes - 1);
           axis = (-n1 * std::cos(0.5 * cone) + std::sin(0.5 * cone) * (std::cos(phi) * u + std::sin(phi) * w)).normalized();
         }
-        // March: inside (negative or unobserved interior) until observed positive space.
+        // March: inside (negative or unobserved interior) until observed positive
+        // space. Out of observed negative space the crossing is interpolated; out of
+        // unobserved interior (a silhouette seen edge-on) the observed free space
+        // bounds the far side, and an observed surface point must confirm it below.
+        // A far side with no observed free space beyond it is never guessed.
         std::optional<double> prev;
         std::optional<Vec3> p2;
+        bool from_unknown = false;
         for (double t = step; t <= max_span; t += step) {
           const auto sd = geo.sdf(p1 + t * axis);
           if (sd && *sd > 0 && t > 2 * step) {
-            if (prev && *prev <= 0) p2 = p1 + (t - step * (*sd / (*sd - *prev))) * axis;
-            else one_sided = true;  // came out of unobserved space: the far side was never seen
+            if (prev && *prev <= 0) {
+              p2 = p1 + (t - step * (*sd / (*sd - *prev))) * axis;
+            } else {
+              p2 = p1 + t * axis;
+              from_unknown = true;
+            }
             break;
           }
           prev = sd;
         }
-        if (!p2) continue;
+        if (!p2) {
+          one_sided = true;  // the far side was never seen
+          continue;
+        }
         // The far contact's normal from the cloud (PCL neighbourhood), else none.
         const pcl::PointNormal q = [&] {
           pcl::PointNormal r;
@@ -275,6 +333,7 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
         }();
         if (tree.nearestKSearch(q, 1, idx, dist) != 1 || dist[0] > 0.005 * 0.005) continue;
         const Vec3 n2 = N(static_cast<std::size_t>(idx[0]));
+        if (from_unknown) *p2 = P(static_cast<std::size_t>(idx[0]));  // the observed far contact
         if (std::acos(std::clamp(n1.dot(-axis), -1.0, 1.0)) > cone) continue;
         if (std::acos(std::clamp(n2.dot(axis), -1.0, 1.0)) > cone) continue;
         ++out.pairs;
@@ -295,44 +354,55 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
           const Vec3 z = std::cos(th) * e1 + std::sin(th) * e2;
           if (z.z() > o.max_approach_up) continue;
           for (const double depth : {0.0, 0.012}) {
-            Candidate cand;
-            cand.view = v;
-            Grasp& g = cand.grasp;
+            Grasp g;
             g.width = width;
             g.T_base_grasp.linear().col(0) = y.cross(z);
             g.T_base_grasp.linear().col(1) = y;
             g.T_base_grasp.linear().col(2) = z;
             g.T_base_grasp.translation() = c + depth * z;
-            // The closing region: target support under each finger, no neighbour between them.
-            const Vec3 centre = g.T_base_grasp * Vec3(0, 0, gr.finger_centre_z);
-            int left = 0, right = 0;
-            bool near_target = false, neighbour = false;
-            for (int j : near) {
-              const auto ju = static_cast<std::size_t>(j);
-              if (label[ju] == Plane) continue;
-              const Vec3 l = g.T_base_grasp.linear().transpose() * (P(ju) - centre);
-              if ((l.array().abs() > 0.5 * ext.array()).any()) continue;
-              if (label[ju] == Other) {
-                neighbour = true;
-                break;
-              }
-              near_target = near_target || is_target[ju];
-              if (std::abs(l.y()) > 0.5 * span - 0.01) (l.y() < 0 ? left : right)++;
-            }
-            if (neighbour || !near_target || std::min(left, right) < o.min_support) continue;
-            double clearance = 0;
-            if (!gripper_clear(geo, gr, g, &clearance)) continue;
-            cand.support = std::min(left, right);
-            cand.clearance = clearance;
-            cand.approach = std::clamp(-z.z(), 0.0, 1.0);
-            cand.proximity = std::max(0.0, 1.0 - (c - p_star).norm() / (o.target_radius + 0.03));
-            g.score = 0.35 * std::min(1.0, cand.support / 40.0) + 0.2 * cand.clearance + 0.2 * cand.approach +
-                      0.25 * cand.proximity;
-            pool.push_back(cand);
+            consider(g, span, near, v, 1.0);
           }
         }
       }
       if (one_sided) ++out.one_sided;
+    }
+  }
+  // 5. Extent grasps: straight down over p*, opened to the target's observed
+  //    extent across each closing direction at the fingers' height (its
+  //    silhouettes seen on both sides). The same checks; ranked below pairs
+  //    with observed antipodal normals.
+  {
+    std::vector<int> near;
+    std::vector<float> d2;
+    pcl::PointNormal qc;
+    qc.x = float(p_star.x()), qc.y = float(p_star.y()), qc.z = float(p_star.z());
+    tree.radiusSearch(qc, 0.5 * Vec3(gr.finger_size.x(), gr.max_opening, gr.finger_size.z()).norm() + 0.04, near, d2);
+    const double tip = gr.finger_centre_z + 0.5 * gr.finger_size.z();  // fingertips beyond the grasp origin
+    for (int r = 0; r < o.approaches; ++r) {
+      const double yaw = std::numbers::pi * r / o.approaches;
+      const Vec3 y(std::cos(yaw), std::sin(yaw), 0), z(0, 0, -1), x = y.cross(z);
+      for (const double depth : {0.02, 0.035}) {
+        const double zc = std::max(p_star.z() - depth, out.support_height + tip + 0.006);
+        double lo = 1e9, hi = -1e9;
+        for (int j : near) {
+          const auto ju = static_cast<std::size_t>(j);
+          if (label[ju] != TargetObject) continue;
+          const Vec3 d = P(ju) - p_star;
+          if (std::abs(d.dot(x)) > 0.5 * gr.finger_size.x() || P(ju).z() < zc - tip || P(ju).z() > p_star.z() + 0.005)
+            continue;
+          lo = std::min(lo, d.dot(y)), hi = std::max(hi, d.dot(y));
+        }
+        if (hi < lo || hi - lo > max_span) continue;
+        Grasp g;
+        g.width = std::min(gr.max_opening, hi - lo + 2 * o.finger_clearance);
+        g.T_base_grasp.linear().col(0) = x;
+        g.T_base_grasp.linear().col(1) = y;
+        g.T_base_grasp.linear().col(2) = z;
+        Vec3 c = p_star + 0.5 * (lo + hi) * y;
+        c.z() = zc;
+        g.T_base_grasp.translation() = c;
+        consider(g, hi - lo, near, 0, 0.8);
+      }
     }
   }
   out.pooled_candidates = int(pool.size());

@@ -9,6 +9,7 @@
 #include <bcse/collision_policy.hpp>
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -69,7 +70,11 @@ struct SampleResult {
   int pooled_candidates = 0;        ///< before NMS (collision- and association-checked)
   int pairs = 0;                    ///< antipodal contact pairs found
   int seeds = 0;                    ///< seeds tried
-  int one_sided = 0;                ///< seeds whose opposite side was unobserved
+  int one_sided = 0;                ///< seeds with an axis whose far side was never observed
+  int rejected_neighbour = 0;        ///< poses with a neighbour between the fingers
+  int rejected_support = 0;         ///< poses with too little target under a finger
+  int rejected_collision = 0;       ///< poses whose fingers or palm enter the map
+  std::map<std::string, int> blocked_by;  ///< what blocked them first ("unknown (map) finger", ...)
   double support_height = 0;        ///< the support plane's height under p* (z, base frame)
 };
 
@@ -80,6 +85,7 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
 Pose look_at(const Vec3& eye, const Vec3& target);
 
 /// Whether the gripper at `g` (open to g.width) is clear of the local geometry.
-bool gripper_clear(const LocalGeometry& geo, const GripperGeometry& gripper, const Grasp& g, double* clearance);
+bool gripper_clear(const LocalGeometry& geo, const GripperGeometry& gripper, const Grasp& g, double* clearance,
+                   std::string* why = nullptr);
 
 }  // namespace bcse::grasp
