@@ -105,33 +105,45 @@ TEST(Antipodal, FullyUnknownTargetAbstainsWithAReason) {
 }
 
 TEST(Antipodal, CandidatesAreDeterministicForASeed) {
-  const auto grasps_of = [](std::uint64_t seed) {
+  const auto sample_of = [](std::uint64_t seed) {
     Episode e("single_box.yaml", 1);  // same scene and render noise
     auto h = bcse::testing::StageHarness::of<grasp::Antipodal>({}, seed);
     auto& g = dynamic_cast<grasp::Antipodal&>(h.stage());
     WithRobot ctx(h.context(), nullptr);
-    return g.generate({*e.map, e.p_star, nullptr, &e.frame, false}, ctx).grasps;
+    const GraspProposal p = g.generate({*e.map, e.p_star, nullptr, &e.frame, false}, ctx);
+    return std::make_pair(p, g.last_sample());
   };
-  const GraspList a = grasps_of(7), b = grasps_of(7);
-  ASSERT_FALSE(a.empty());
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_TRUE(a[i].T_base_grasp.matrix() == b[i].T_base_grasp.matrix()) << i;
-    EXPECT_EQ(a[i].width, b[i].width);
-    EXPECT_EQ(a[i].score, b[i].score);
+  const auto [pa, a] = sample_of(7);
+  const auto [pb, b] = sample_of(7);
+  ASSERT_FALSE(a.target.empty());
+  EXPECT_GT(a.seeds, 0);
+  EXPECT_EQ(a.cloud, b.cloud);
+  EXPECT_EQ(a.target, b.target);
+  EXPECT_EQ(a.seeds, b.seeds);
+  EXPECT_EQ(a.pairs, b.pairs);
+  EXPECT_EQ(a.one_sided, b.one_sided);
+  EXPECT_EQ(a.rejected_collision, b.rejected_collision);
+  EXPECT_EQ(a.blocked_by, b.blocked_by);
+  EXPECT_EQ(pa.reason, pb.reason);
+  ASSERT_EQ(pa.grasps.size(), pb.grasps.size());
+  for (std::size_t i = 0; i < pa.grasps.size(); ++i) {
+    EXPECT_TRUE(pa.grasps[i].T_base_grasp.matrix() == pb.grasps[i].T_base_grasp.matrix()) << i;
+    EXPECT_EQ(pa.grasps[i].score, pb.grasps[i].score);
   }
 }
 
-TEST(Antipodal, BoxAssociationKeepsGraspsOnTheBoxedObject) {
+TEST(Antipodal, BoxAssociationTakesTheTargetSurfaceInsideTheBox) {
   Episode e("clutter.yaml", 2);
   const OrientedBox3 box = e.driver.ground_truth()->target_box();
   WithRobot ctx(e.grasp_h.context(), &e.driver);
   const GraspProposal p = e.grasps.generate({*e.map, e.p_star, &box, &e.frame, false}, ctx);
-  for (const Grasp& g : p.grasps) {
-    OrientedBox3 grown = box;
-    grown.extents.array() += 0.02;
-    EXPECT_TRUE(grown.contains(g.T_base_grasp.translation())) << g.T_base_grasp.translation().transpose();
-  }
+  const auto& target = e.grasps.last_sample().target;
+  ASSERT_GT(target.size(), 50u) << p.reason;
+  for (const Vec3& q : target) EXPECT_TRUE(box.contains(q)) << q.transpose();
+  // Grasps, when there are any, stay on the boxed object.
+  OrientedBox3 grown = box;
+  grown.extents.array() += 0.02;
+  for (const Grasp& g : p.grasps) EXPECT_TRUE(grown.contains(g.T_base_grasp.translation()));
 }
 
 TEST(Antipodal, WritesTheEpisodePicture) {
