@@ -1,8 +1,8 @@
 # beyondcse.yaml with the paper's grasp validation: grasp_generator.antipodal in
 # the sub-program grasp_target instead of grasp.topdown. Not yet the default:
-# on scenes/default.yaml it abstains on all three queries today (the far-side
-# finger lands in unknown map space and no target-centred refinement view is
-# reachable; plugins/grasp/antipodal/README.md). A copy of beyondcse.yaml's
+# on scenes/default.yaml it lifts none of the three queries today (after two
+# refinement views the driver refuses the candidates' paths through unknown
+# map space; plugins/grasp/antipodal/README.md). A copy of beyondcse.yaml's
 # search; keep it in step until it replaces the grasp lines there.
 # The paper's method: event-referential grasping with event-conditioned active
 # perception (video reasoning, then, when the target is hidden, a TSDF map, an
