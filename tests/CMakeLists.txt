@@ -9,7 +9,7 @@ add_executable(framework_tests
   cli_test.cpp
 )
 target_link_libraries(framework_tests PRIVATE bcse_core GTest::gtest GTest::gtest_main)
-add_dependencies(framework_tests fixture_good fixture_wrong_abi fixture_wrong_fingerprint fixture_no_entry
+add_dependencies(framework_tests fixture_good fixture_wrong_abi fixture_abi_2 fixture_wrong_fingerprint fixture_no_entry
   fixture_duplicate fixture_throwing_register fixture_half_bad fixture_crashing_ctor fixture_exiting_ctor)
 if(TARGET bcse)
   add_dependencies(framework_tests bcse)
@@ -39,7 +39,7 @@ if(TARGET bcse AND TARGET bcse_robot_sim)
   add_executable(main_job_slow_test main_job_visible_test.cpp)
   target_link_libraries(main_job_slow_test PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
   add_dependencies(main_job_slow_test bcse bcse_robot_sim)
-  foreach(p bcse_std bcse_reasoner_oracle bcse_metric bcse_grasp_topdown)
+  foreach(p bcse_std bcse_reasoner_oracle bcse_metric bcse_grasp_topdown bcse_grasp_antipodal)
     if(TARGET ${p})
       add_dependencies(main_job_slow_test ${p})
     endif()
