@@ -54,7 +54,7 @@ stages:
   picture:
     plugin: viz.belief_topdown
   true_box:
-    plugin: truth.target_box
+    plugin: metric.target_box          # evaluation only: the true box drawn into eval_*.png
   no_point:
     plugin: std.text
     params: {text: "no valid depth at the pointed pixel"}
@@ -125,6 +125,15 @@ subprograms:
                             in: {tracks: cut, video: video}
                             out: {track: track, valid: recovered}
                           - set: {from_frame: k}
+  grasp_target:                         # the grasp at p*: pipelines/beyondcse_antipodal.yaml replaces it
+    in: {map: Map, point: Point3, frame: RgbdFrame, views: int, view_budget: int}
+    out: {views: int, success: bool, reason: string, collision: bool}
+    do:
+      - call: grasps.propose            # grasps
+        in: {point: point}
+      - call: robot.grasp               # lifted, reason, collision
+        in: {grasps: grasps, map: map}
+      - call: grasp_metric.check        # success, grasped
 program:
   - set: {views: 0, collision: false, localized: false}
   - call: robot.history                 # video, initial
@@ -155,9 +164,8 @@ program:
         out: {inside: localized}
       - if: valid
         then:
-          - call: grasps.propose
-          - call: robot.grasp           # lifted, reason, collision
-          - call: grasp_metric.check    # success, grasped
+          - run: grasp_target           # views, success, reason, collision
+            in: {point: point, frame: initial, views: views, view_budget: view_budget}
         else:
           - set: {success: false}
           - call: no_point.get
@@ -216,9 +224,8 @@ program:
                         out: {inside: localized}
                       - if: valid
                         then:
-                          - call: grasps.propose
-                          - call: robot.grasp
-                          - call: grasp_metric.check
+                          - run: grasp_target
+                            in: {point: point, frame: frame, views: views, view_budget: view_budget}
                         else:
                           - call: no_point.get
                             out: {value: reason}

@@ -67,8 +67,15 @@ StageSpec TargetBox::spec() {
           .ops = {{"get", "the target's box in the base frame", {out_port("box", "OrientedBox3", "target box")}}}};
 }
 
+StageSpec TargetBox::evaluation_spec() {
+  StageSpec s = spec();
+  s.type = "metric.target_box";
+  s.description = "evaluation: the target's annotated 3D box, for pictures and scores (never a method input)";
+  return s;
+}
+
 void TargetBox::run(std::string_view, Io& io, Context& ctx) {
-  io.out("box", require_truth(ctx, "truth.target_box").target_box());
+  io.out("box", require_truth(ctx, "the target box").target_box());
 }
 
 }  // namespace bcse::truth

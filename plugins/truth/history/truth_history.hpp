@@ -24,6 +24,9 @@ class EventTrack : public Stage {
 class TargetBox : public Stage {
  public:
   static StageSpec spec();
+  /// The same box as `metric.target_box`: an evaluation stage (pictures, scores),
+  /// whose reads the run record counts as evaluation, never as the method's.
+  static StageSpec evaluation_spec();
   void run(std::string_view op, Io& io, Context& ctx) override;
 };
 

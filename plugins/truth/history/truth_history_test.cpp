@@ -86,3 +86,16 @@ TEST(TruthTargetBox, GivesTheAnnotatedBox) {
   h.set_ground_truth(&gt);
   EXPECT_DOUBLE_EQ(h.run("get").at("box").as<OrientedBox3>().center.x(), 0.5);
 }
+
+TEST(TruthTargetBox, TheEvaluationTwinGivesTheSameBoxAndCountsAsEvaluation) {
+  // beyondcse.yaml draws the true box into its pictures through metric.target_box:
+  // the run record must count that read as evaluation, not as the method's.
+  EXPECT_TRUE(bcse::is_evaluation_stage(truth::TargetBox::evaluation_spec().type));
+  EXPECT_FALSE(bcse::is_evaluation_stage(truth::TargetBox::spec().type));
+  History gt;
+  auto h = bcse::testing::StageHarness::of<truth::TargetBox>();
+  h.set_ground_truth(&gt);
+  const auto box = h.run("get", {}).at("box").as<OrientedBox3>();
+  EXPECT_DOUBLE_EQ(box.center.x(), gt.target_box().center.x());
+  EXPECT_GE(h.ground_truth_reads(), 1);
+}
