@@ -3,6 +3,7 @@
 #include <bcse/robot/grasp_simulator.hpp>
 #include <bcse/robot/robot_model.hpp>
 #include <bcse/roles/robot_driver.hpp>
+#include <bcse/robot/observation_pose.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -127,7 +128,7 @@ std::optional<ViewCandidate> Antipodal::refinement_view(const LocalGeometry& geo
       // Occupied space cannot hold the camera; the arm's path is the driver's check.
       if (geo.state(eye) == Cell::Occupied) continue;
       ViewCandidate v;
-      v.T_base_camera = look_at(eye, p);
+      v.T_base_camera = robot::camera_look_at(eye, p);
       for (const Vec3& u : unknown_dirs) v.score += std::max(0.0, u.dot(dir));
       options.push_back({v, order});
     }

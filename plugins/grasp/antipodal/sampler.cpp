@@ -1,5 +1,7 @@
 #include "sampler.hpp"
 
+#include <bcse/robot/observation_pose.hpp>
+
 #include <pcl/features/normal_3d.h>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_cloud.h>
@@ -30,19 +32,6 @@ struct Rng {
 };
 
 }  // namespace
-
-Pose look_at(const Vec3& eye, const Vec3& target) {
-  // Optical frame: z forward, x right, y down (image rows go down the world).
-  const Vec3 z = (target - eye).normalized();
-  const Vec3 up = std::abs(z.z()) > 0.99 ? Vec3(1, 0, 0) : Vec3(0, 0, 1);
-  const Vec3 x = z.cross(up).normalized();
-  Pose T = Pose::Identity();
-  T.linear().col(0) = x;
-  T.linear().col(1) = z.cross(x);
-  T.linear().col(2) = z;
-  T.translation() = eye;
-  return T;
-}
 
 namespace {
 
@@ -133,7 +122,7 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
       dir = Vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
     }
     const Vec3 eye = p_star + o.view_distance * dir;
-    const Pose T = look_at(eye, p_star);
+    const Pose T = robot::camera_look_at(eye, p_star);
     const DepthImage d = use_fine ? geo.fine->render_depth(k, T) : geo.map.render_depth(k, T);
     pcl::PointCloud<pcl::PointXYZ>::Ptr pts(new pcl::PointCloud<pcl::PointXYZ>);
     for (int y = 0; y < d.height; ++y)

@@ -81,9 +81,6 @@ struct SampleResult {
 SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const OrientedBox3* box,
                            const GripperGeometry& gripper, const SamplerOptions& o, std::uint64_t seed);
 
-/// A camera pose at `eye` looking at `target` (optical frame, image y down the world).
-Pose look_at(const Vec3& eye, const Vec3& target);
-
 /// Whether the gripper at `g` (open to g.width) is clear of the local geometry.
 bool gripper_clear(const LocalGeometry& geo, const GripperGeometry& gripper, const Grasp& g, double* clearance,
                    std::string* why = nullptr);
