@@ -28,7 +28,12 @@ if(BCSE_SANITIZE OR BCSE_FUZZ)
   # Fuzz builds sanitize everything they link, so a bug found is a report, not luck.
   # -O1 -g1 (after the build type's -O2 -g, so they win): sanitized code compiles
   # in about half the time of -O2 -g, and line tables still give located stack traces.
+  # GCC 12 at -O1 with the sanitizers reports -Wmaybe-uninitialized inside
+  # libstdc++'s own <regex> (std::function in _State): a false positive there.
   add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 
