@@ -131,8 +131,12 @@ subprograms:
     do:
       - call: grasps.propose            # grasps
         in: {point: point}
+      # Planned without the map: under the shared collision policy the unknown
+      # space above a target seen from one view blocks the top-down gripper
+      # (with the map, the pre-grasp of every default-scene query is refused);
+      # the antipodal sub-program plans on the map. Execution still stops on contact.
       - call: robot.grasp               # lifted, reason, collision
-        in: {grasps: grasps, map: map}
+        in: {grasps: grasps}
       - call: grasp_metric.check        # success, grasped
 program:
   - set: {views: 0, collision: false, localized: false}
