@@ -30,7 +30,11 @@ if(BCSE_SANITIZE OR BCSE_FUZZ)
   # in about half the time of -O2 -g, and line tables still give located stack traces.
   # GCC 12 at -O1 with the sanitizers reports -Wmaybe-uninitialized inside
   # libstdc++'s own <regex> (std::function in _State): a false positive there.
-  add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # UBSan's null and alignment checks (one on every member access) double the
+  # compile time on their own; AddressSanitizer still reports a null dereference,
+  # and Eigen asserts its own alignment. Every other UBSan check stays on.
+  add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-sanitize=null,alignment -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     add_compile_options(-Wno-maybe-uninitialized)
   endif()
