@@ -116,7 +116,10 @@ TEST(Cli, NegativeSeedIsAUsageError) {
   const fs::path kErr = err_file();
   EXPECT_EQ(bcse("run --seed -1", kErr.string()).code, 2);
   EXPECT_NE(slurp(kErr).find("--seed"), std::string::npos) << slurp(kErr);
-  EXPECT_EQ(bcse("run --seed 18446744073709551616").code, 2);  // 2^64
+  EXPECT_EQ(bcse("run --seed 18446744073709551616", kErr.string()).code, 2);  // 2^64: CLI11's own parse wraps it
+  EXPECT_NE(slurp(kErr).find("a seed is a whole number"), std::string::npos) << slurp(kErr);
+  EXPECT_EQ(bcse("bench --seed 18446744073709551616", kErr.string()).code, 2);
+  EXPECT_NE(slurp(kErr).find("a seed is a whole number"), std::string::npos) << slurp(kErr);
 }
 
 TEST(Cli, FifoAsAPipelineOrItsBaseIsRefusedNotWaitedOn) {

@@ -146,7 +146,7 @@ Command add_bench_command(CLI::App& app, PluginOptions& plugins) {
   sub->add_option("--scenes", o->scenes, "scene files or folders (instead of the experiment's)")->check(CLI::ExistingPath);
   sub->add_option("--trials", o->trials, "trials per scene query")->check(CLI::PositiveNumber);
   sub->add_option("--seed", o->seed, "run seed; each episode's seed hashes it with scene, query and trial")
-      ->check(CLI::NonNegativeNumber)
+      ->check(seed_error)
       ->each([o](const std::string&) { o->seed_given = true; });
   sub->add_option("--out", o->out, "output folder (default: runs/bench/<experiment name>)");
   sub->add_option("--jobs,-j", o->jobs, "episodes run in parallel, one process each")->check(CLI::PositiveNumber);

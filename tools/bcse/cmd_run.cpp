@@ -43,8 +43,7 @@ Command add_run_command(CLI::App& app, PluginOptions& plugins) {
   sub->add_option("pipeline", o->pipeline, "pipeline file (default: the main job, pipelines/main.yaml)")
       ->check(CLI::ExistingFile);
   sub->add_option("--scene", o->scene, "scene file, scene folder or recording (default: the driver's built-in scene)");
-  sub->add_option("--seed", o->seed, "run seed; the same seed gives the same results")
-      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--seed", o->seed, "run seed; the same seed gives the same results")->check(seed_error);
   sub->add_option("--out", o->out, "folder for run.json and results.json (default: runs/<pipeline name>)");
   sub->add_option("--episodes", o->episodes, "run at most this many episodes")->check(CLI::NonNegativeNumber);
   sub->add_option("--set", o->sets, "override stage.param=value, loop.budget=N or PARAM=value (a pipeline param; repeatable)");

@@ -1,5 +1,7 @@
 #include "common.hpp"
 
+#include <charconv>
+#include <cstdint>
 #include <iostream>
 
 namespace bcse::cli {
@@ -27,6 +29,16 @@ bool load_runnable(const std::filesystem::path& file, const std::vector<Override
     std::cerr << e.what();
     return false;
   }
+}
+
+std::string seed_error(const std::string& text) {
+  std::uint64_t v = 0;
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, v);
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || r.ec != std::errc() || r.ptr != end) {
+    return "a seed is a whole number from 0 to 18446744073709551615, not '" + text + "'";
+  }
+  return {};
 }
 
 bool parse_overrides(const std::vector<std::string>& sets, std::vector<Override>& out) {

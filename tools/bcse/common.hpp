@@ -32,6 +32,10 @@ bool parse_overrides(const std::vector<std::string>& sets, std::vector<Override>
 bool load_runnable(const std::filesystem::path& file, const std::vector<Override>& overrides,
                    const PluginOptions& plugins, Registry& reg, Pipeline& out);
 
+/// Why `text` is not a seed (a decimal integer in [0, 2^64)); empty when it is.
+/// For CLI11's check(): its own integer parse wraps 2^64 and above.
+std::string seed_error(const std::string& text);
+
 /// The pipeline the main job runs when none is given.
 std::filesystem::path default_pipeline();
 
