@@ -102,7 +102,7 @@ TEST(Cli, RunWritesRecordsAndExitsOneWhenAnEpisodeFails) {
 }
 
 TEST(Cli, SameSeedSameResultsBytes) {
-  // The main job on the built-in scene (two episodes: a sanitizer build runs it too), twice.
+  // The main job on the built-in scene (two episodes), twice: label slow (tests/CMakeLists.txt).
   fs::path a = fs::temp_directory_path() / "bcse-cli-seed-a", b = fs::temp_directory_path() / "bcse-cli-seed-b";
   fs::remove_all(a);
   fs::remove_all(b);

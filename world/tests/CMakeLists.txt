@@ -16,10 +16,14 @@ add_executable(world_tests
   test_ground_truth.cpp)
 target_link_libraries(world_tests PRIVATE bcse_world GTest::gtest_main)
 target_compile_definitions(world_tests PRIVATE ${BCSE_WORLD_TEST_DEFS})
-gtest_discover_tests(world_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+# History.* renders whole event histories with the sensor model (about 2 minutes
+# each under the sanitizers): slow, so they run in the main build only.
+gtest_discover_tests(world_tests TEST_FILTER "-History.*" PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(world_tests TEST_FILTER "History.*" PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
 
-# The generator plays candidate scenes (without rendering the video): a few seconds each.
+# The generator plays candidate scenes (without rendering the video): 10-20 s
+# each, over a minute under the sanitizers: slow.
 add_executable(world_generator_tests test_generator.cpp)
 target_link_libraries(world_generator_tests PRIVATE bcse_world GTest::gtest_main)
 target_compile_definitions(world_generator_tests PRIVATE ${BCSE_WORLD_TEST_DEFS})
-gtest_discover_tests(world_generator_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(world_generator_tests PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
