@@ -23,7 +23,10 @@ stamp "sanitizer tests"
 # The SDK test installs and builds a plugin without sanitizers; the `slow` label
 # (whole simulated episodes and scene sweeps, minutes each under ASan) runs in
 # the main build below. Everything else runs under both sanitizers.
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+# intercept_tls_get_addr=0: GCC 12's runtime takes a malloc'd dynamic-TLS block (the
+# plugins are dlopen'd) for an old glibc header when it happens to sit 16 bytes into a
+# page, and LeakSanitizer's tracer then segfaults at exit after a test has passed.
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan -LE 'sdk|slow' --output-on-failure -j "$jobs" --no-tests=error
 
 if command -v clang++ >/dev/null; then
