@@ -412,7 +412,17 @@ CheckResult CollisionChecker::check_configuration(const JointVector& q) {
   // Rare path: gather every contact so that the reason does not depend on the cache order.
   const auto all = impl_->collide(true);
   std::string reason = describe(all.front());
-  if (all.size() > 1) reason += " and " + std::to_string(all.size() - 1) + " more contact(s)";
+  if (all.size() > 1) {
+    // The other pairs by name (a few), so a refusal says everything that blocked it.
+    std::vector<std::string> pairs;
+    for (size_t i = 1; i < all.size(); ++i) {
+      const std::string p = all[i].link + "/" + all[i].other;
+      if (std::find(pairs.begin(), pairs.end(), p) == pairs.end()) pairs.push_back(p);
+    }
+    reason += " and " + std::to_string(all.size() - 1) + " more contact(s): ";
+    for (size_t i = 0; i < pairs.size() && i < 4; ++i) reason += (i ? ", " : "") + pairs[i];
+    if (pairs.size() > 4) reason += ", ...";
+  }
   return {false, reason};
 }
 

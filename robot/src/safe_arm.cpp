@@ -70,14 +70,16 @@ MotionResult SafeArm::plan_link_from(const JointVector& from, const std::string&
     return r;
   }
   IkOptions ik = options_.ik;
-  std::string last_reason;
+  // The first IK run starts from `from`: its solution is the natural one, so
+  // its rejection is the one worth reporting (later seeds fold the arm).
+  std::string first_reason;
   int planner_runs = 0;
   std::vector<std::pair<JointVector, std::vector<JointVector>>> routes;
   // A solution is only accepted with a free route to it: the straight joint
   // path, else (a few times) one planned around the obstacles.
   ik.accept = [&](const JointVector& q) {
     if (const auto c = checker_->check_configuration(q); !c.ok) {
-      last_reason = c.reason;
+      if (first_reason.empty()) first_reason = c.reason;
       return false;
     }
     const auto straight = checker_->check_path(from, q, options_.path_resolution);
@@ -85,7 +87,7 @@ MotionResult SafeArm::plan_link_from(const JointVector& from, const std::string&
       routes.push_back({q, {from, q}});
       return true;
     }
-    last_reason = straight.reason;
+    if (first_reason.empty()) first_reason = "path: " + straight.reason;
     if (planner_runs >= options_.planner_attempts) return false;
     ++planner_runs;
     PlannerOptions po = options_.planner;
@@ -97,7 +99,7 @@ MotionResult SafeArm::plan_link_from(const JointVector& from, const std::string&
   };
   const IkResult sol = model_->ik(link, T_base_link, from, ik);
   if (!sol.ok) {
-    r.reason = "refused: " + sol.reason + (last_reason.empty() ? "" : "; last rejected: " + last_reason);
+    r.reason = "refused: " + sol.reason + (first_reason.empty() ? "" : "; first rejected: " + first_reason);
     return r;
   }
   for (auto& [q, route] : routes) {
