@@ -97,6 +97,9 @@ void TsdfVolume::integrate(const DepthImage& depth, const CameraIntrinsics& k, c
       keep_nonneg((W - 0.5 - k.cx) * a.z() - k.fx * a.x(), (W - 0.5 - k.cx) * bx.z() - k.fx * bx.x(), lo, hi);
       keep_nonneg(k.fy * a.y() + (k.cy + 0.5) * a.z(), k.fy * bx.y() + (k.cy + 0.5) * bx.z(), lo, hi);
       keep_nonneg((H - 0.5 - k.cy) * a.z() - k.fy * a.y(), (H - 0.5 - k.cy) * bx.z() - k.fy * bx.y(), lo, hi);
+      // A constraint almost parallel to the row gives a huge bound: compare before
+      // converting (a double beyond int's range does not convert).
+      if (!(lo <= hi)) lo = 1, hi = 0;
       const int x0 = static_cast<int>(std::ceil(lo)), x1 = static_cast<int>(std::floor(hi));
       span_lo_[static_cast<std::size_t>(row)] = x0;
       span_hi_[static_cast<std::size_t>(row)] = x1;
