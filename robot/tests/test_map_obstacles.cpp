@@ -115,3 +115,53 @@ TEST(MapObstacles, CheckerSeesTheMergedCellsAndNamesMapSpace) {
   EXPECT_NE(u.reason.find("unknown map space"), std::string::npos) << u.reason;
   EXPECT_EQ(u.reason.find("link"), std::string::npos) << "the gripper, not an arm link: " << u.reason;
 }
+
+// Objects rest on supports: unknown space above observed free space holds
+// nothing, unknown space under an observed surface or with nothing observed
+// below it may, and a resting object's overhang reaches sideways.
+TEST(MapObstacles, UnknownHoldsSomethingOnlyWhereAnObjectCouldRest) {
+  VoxelGrid g;
+  g.lattice.voxel = 0.01;
+  g.lattice.nx = 20, g.lattice.ny = 5, g.lattice.nz = 10;
+  g.cells.assign(g.lattice.size(), Cell::Unknown);
+  const auto set = [&](int x, int z, Cell c) {
+    for (int y = 0; y < g.lattice.ny; ++y) g.cells[std::size_t(g.lattice.index(x, y, z))] = c;
+  };
+  const auto rest = [&](const std::vector<char>& r, int x, int z) { return r[std::size_t(g.lattice.index(x, 2, z))]; };
+  // Columns 0-9: free from z 0 to 4, unknown above (the room over a table a low camera did not see).
+  for (int x = 0; x < 10; ++x)
+    for (int z = 0; z < 5; ++z) set(x, z, Cell::Free);
+  // Column 5: a surface at z 3 (a box top): unknown above it again rests on it.
+  set(5, 3, Cell::Occupied);
+  // Columns 10-19: never observed (a shadow down to the floor).
+  const std::vector<char> r0 = resting_unknown(g, 0.0);
+  EXPECT_FALSE(rest(r0, 2, 7));   // over observed free space
+  EXPECT_FALSE(rest(r0, 5, 6));   // over the free space above the surface
+  EXPECT_FALSE(rest(r0, 5, 3));   // the surface itself is not unknown
+  EXPECT_FALSE(rest(r0, 5, 4));   // observed free above the surface
+  EXPECT_TRUE(rest(r0, 12, 0));   // the shadow, from the floor up
+  EXPECT_TRUE(rest(r0, 12, 9));
+  EXPECT_FALSE(rest(r0, 9, 9));
+  // Column 6: free at z 0-4, then a shelf board at z 6 with unknown between: that
+  // unknown cell (z 5) is over free space, the ones over the board rest on it.
+  set(6, 6, Cell::Occupied);
+  set(6, 5, Cell::Unknown);
+  const std::vector<char> r1 = resting_unknown(g, 0.0);
+  EXPECT_FALSE(rest(r1, 6, 5));
+  EXPECT_TRUE(rest(r1, 6, 7));
+  // A 3 cm overhang: columns 7-9 (within 3 cells of column 10) block, 6 over its board too, 2 does not.
+  const std::vector<char> r3 = resting_unknown(g, 0.03);
+  EXPECT_TRUE(rest(r3, 7, 8));
+  EXPECT_TRUE(rest(r3, 9, 8));
+  EXPECT_FALSE(rest(r3, 2, 8));
+  EXPECT_FALSE(rest(r3, 7, 2));  // observed free stays free
+  // The driver's obstacles leave the unsupported unknown out.
+  CollisionPolicy policy{g.lattice.box(), false};
+  MapObstacleOptions all, supported;
+  supported.rest_overhang = 0.0;
+  const auto a = map_obstacles(g, policy, all), s = map_obstacles(g, policy, supported);
+  EXPECT_GT(a.unknown_cells, s.unknown_cells);
+  std::size_t expected = 0;
+  for (char c : r1) expected += c ? 1 : 0;
+  EXPECT_EQ(s.unknown_cells, expected);
+}

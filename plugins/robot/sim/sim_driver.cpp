@@ -75,6 +75,9 @@ StageSpec SimRobotDriver::spec() {
           param_bool("render_noise", true, "D435-like depth noise and holes"),
           param_bool("unknown_blocks_arm", false,
                      "unknown map space inside the map's bounds blocks the arm's links too, not only the gripper"),
+          param_double("rest_overhang", 0.03, -1.0, 0.2,
+                       "objects rest on supports: unknown map space above observed free space blocks nothing farther "
+                       "than this sideways from unknown space that stands on a support (m); negative: all unknown blocks"),
       },
   };
 }
@@ -98,6 +101,7 @@ void SimRobotDriver::configure(const Params& p, Context& ctx) {
   history_speed_ = p.get_double("history_speed");
   render_noise_ = p.get_bool("render_noise");
   unknown_blocks_arm_ = p.get_bool("unknown_blocks_arm");
+  rest_overhang_ = p.get_double("rest_overhang");
   checker_ = std::make_shared<robot::CollisionChecker>(model_, checker_options_);
   robot::CollisionCheckerOptions contact = checker_options_;
   contact.padding = 0;  // execution: touching is what counts
@@ -146,6 +150,7 @@ void SimRobotDriver::use_planning_scene(const Map* map, const std::vector<Orient
     o.known_free = swept_;
     for (auto& b : o.known_free) b.extents.array() += grow;
     o.ignore = ignore;
+    o.rest_overhang = rest_overhang_;
     auto obstacles = robot::map_obstacles(map->grid(), policy, o);
     scene.insert(scene.end(), obstacles.objects.begin(), obstacles.objects.end());
   }
