@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Quick start 2: installs missing Debian packages, builds, and runs every test:
-# the sanitizer build (address + undefined), the pipeline-loader fuzzer for a
-# bounded time (when clang is there), then the full suite of the main build.
+# the sanitizer build (address + undefined), the pipeline and scene-file fuzzers
+# for a bounded time each (when clang is there), then the full suite of the main build.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
@@ -30,14 +30,27 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0 UBSAN_OPTI
   ctest --test-dir build-asan -LE 'sdk|slow' --output-on-failure -j "$jobs" --no-tests=error
 
 if command -v clang++ >/dev/null; then
-  stamp "fuzz the pipeline loader for ${fuzz_seconds}s"
+  # A framework-only build: scene_fuzz compiles just world/'s scene files (no Embree, no Bullet).
+  stamp "fuzz build (build-fuzz/)"
   bash tools/build.sh build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
     -DBCSE_FUZZ=ON -DBCSE_COMPONENTS=framework -DBCSE_BUILD_TESTS=OFF
-  corpus=$(mktemp -d)
-  cp tests/pipelines/good/*.yaml tests/pipelines/bad/*.yaml "$corpus"/
-  ( cd "$corpus" && "$root/build-fuzz/bin/pipeline_fuzz" -max_total_time="$fuzz_seconds" \
-      -dict="$root/tests/fuzz/pipeline.dict" -artifact_prefix="$root/build-fuzz/" "$corpus" 2>&1 | tail -n 2 )
-  rm -rf "$corpus"
+  # fuzz TARGET SECONDS DICT SEED_FILES...: a finding (crash, leak, timeout) fails CI.
+  fuzz() {
+    local target=$1 seconds=$2 dict=$3 corpus
+    shift 3
+    corpus=$(mktemp -d)
+    for f in "$@"; do cp "$f" "$corpus/$(echo "$f" | tr / _)"; done
+    stamp "fuzz the $target for ${seconds}s"
+    local rc=0
+    ( cd "$corpus" && "$root/build-fuzz/bin/${target}_fuzz" -max_total_time="$seconds" -timeout=10 \
+        -dict="$root/tests/fuzz/$dict" -artifact_prefix="$root/build-fuzz/" "$corpus" ) >"$corpus.log" 2>&1 || rc=$?
+    tail -n "$([[ $rc == 0 ]] && echo 2 || echo 80)" "$corpus.log"
+    rm -rf "$corpus" "$corpus.log"
+    return "$rc"
+  }
+  fuzz pipeline "$fuzz_seconds" pipeline.dict tests/pipelines/good/*.yaml tests/pipelines/bad/*.yaml
+  mapfile -t scene_seeds < <(find scenes world/tests/scenes -name '*.yaml' | sort)
+  fuzz scene "${BCSE_SCENE_FUZZ_SECONDS:-45}" scene.dict "${scene_seeds[@]}"
 else
   stamp "clang++ not found: fuzzer skipped"
 fi
