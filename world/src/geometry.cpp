@@ -193,9 +193,10 @@ std::vector<Solid> solids(const Primitive& p) {
       break;
     }
     case PrimitiveKind::Mesh: {
-      if (!p.mesh || p.mesh->vertices.size() < 4) break;
+      const auto& mesh = p.collision_mesh ? p.collision_mesh : p.mesh;
+      if (!mesh || mesh->vertices.size() < 4) break;
       Solid& s = piece(K::Mesh, p.local);
-      s.mesh = p.mesh;
+      s.mesh = mesh;
       s.margin = 0.001;
       break;
     }

@@ -1,6 +1,8 @@
 // Expansion of body types (mug, flower, basket, shelf, ...) into parts and primitives.
 #include "templates.hpp"
 
+#include "mesh_simplify.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -66,6 +68,8 @@ Primitive make_primitive(const std::string& shape, const ShapeSpec& s) {
   p.thickness = s.thickness;
   p.extents = s.size;
   p.mesh = s.mesh;
+  if (s.mesh && s.mesh->size() > kMaxCollisionTriangles)
+    p.collision_mesh = std::make_shared<const TriangleMesh>(cluster_vertices(*s.mesh, kMaxCollisionTriangles).mesh);
   if (shape == "box") p.kind = PrimitiveKind::Box;
   else if (shape == "cylinder") p.kind = PrimitiveKind::Cylinder;
   else if (shape == "sphere") p.kind = PrimitiveKind::Sphere;

@@ -32,6 +32,9 @@ struct Primitive {
   double height = 0;            ///< Cylinder, Tube: full height; Capsule: total length incl. caps
   double thickness = 0;         ///< Tube: wall thickness (open at +z, closed at -z by a floor of this thickness)
   std::shared_ptr<const TriangleMesh> mesh;  ///< Mesh: vertices already scaled
+  /// Mesh: what physics and collision use when `mesh` is over their triangle budget
+  /// (vertex-clustered, docs/scenes.md); null: `mesh` itself.
+  std::shared_ptr<const TriangleMesh> collision_mesh;
   Pose local = Pose::Identity();             ///< primitive frame in the body frame
 };
 
