@@ -8,9 +8,11 @@ find_package(yaml-cpp REQUIRED)
 add_library(bcse_world SHARED
   src/geometry.cpp
   src/mesh_loader.cpp
+  src/mesh_simplify.cpp
   src/scene_model.cpp
   src/scene_templates.cpp
   src/scene_loader.cpp
+  src/scene_checks.cpp
   src/texture.cpp
   src/renderer.cpp
   src/sensor_model.cpp

@@ -16,8 +16,9 @@ else()
   find_package(assimp REQUIRED)
   find_package(yaml-cpp REQUIRED)
   set(world ${PROJECT_SOURCE_DIR}/world)
-  target_sources(scene_fuzz PRIVATE ${world}/src/scene_loader.cpp ${world}/src/scene_model.cpp
-                 ${world}/src/scene_templates.cpp ${world}/src/mesh_loader.cpp ${world}/src/geometry.cpp)
+  target_sources(scene_fuzz PRIVATE ${world}/src/scene_loader.cpp ${world}/src/scene_checks.cpp ${world}/src/scene_model.cpp
+                 ${world}/src/scene_templates.cpp ${world}/src/mesh_loader.cpp ${world}/src/mesh_simplify.cpp
+                 ${world}/src/geometry.cpp)
   target_include_directories(scene_fuzz PRIVATE ${world}/include)
   target_link_libraries(scene_fuzz PRIVATE bcse_sdk assimp::assimp yaml-cpp)
 endif()

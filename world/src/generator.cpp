@@ -462,7 +462,13 @@ std::filesystem::path generate_scene(std::uint64_t seed, SceneKind kind, const s
       continue;
     }
     if (std::getenv("BCSE_GENERATOR_DEBUG")) std::ofstream(out_dir / ("attempt_" + std::to_string(attempt) + ".yaml")) << c.yaml;
-    auto scene = std::make_shared<const Scene>(parse_scene(c.yaml, path.string(), out_dir));
+    std::shared_ptr<const Scene> scene;
+    try {
+      scene = std::make_shared<const Scene>(parse_scene(c.yaml, path.string(), out_dir));
+    } catch (const SceneError& e) {  // e.g. bodies placed inside each other: another attempt
+      last_problem = e.problems().empty() ? e.what() : e.problems().front();
+      continue;
+    }
     World world(*scene);
     HistoryOptions ho;
     ho.render.seed = seed;

@@ -97,8 +97,20 @@ ColorImage colorize_mask(const MaskImage& mask) {
   return out;
 }
 
+namespace {
+// The header's size before decoding: a 60000 x 60000 PNG of a few KiB would decode to 10 GB.
+void check_image_size(const std::filesystem::path& path) {
+  constexpr int kMaxImageSide = 4096;
+  int w = 0, h = 0, n = 0;
+  if (stbi_info(path.string().c_str(), &w, &h, &n) && (w > kMaxImageSide || h > kMaxImageSide))
+    throw std::runtime_error("cannot read " + path.string() + ": " + std::to_string(w) + " x " + std::to_string(h) +
+                             " pixels, more than " + std::to_string(kMaxImageSide) + " a side");
+}
+}  // namespace
+
 ColorImage read_png_rgb(const std::filesystem::path& path) {
   int w = 0, h = 0, n = 0;
+  check_image_size(path);
   unsigned char* p = stbi_load(path.string().c_str(), &w, &h, &n, 3);
   if (!p) throw std::runtime_error("cannot read " + path.string() + ": " + stbi_failure_reason());
   ColorImage img(w, h, 3);
@@ -109,6 +121,7 @@ ColorImage read_png_rgb(const std::filesystem::path& path) {
 
 DepthImage read_depth_png(const std::filesystem::path& path) {
   int w = 0, h = 0, n = 0;
+  check_image_size(path);
   stbi_us* p = stbi_load_16(path.string().c_str(), &w, &h, &n, 1);
   if (!p) throw std::runtime_error("cannot read " + path.string() + ": " + stbi_failure_reason());
   if (n != 1) {

@@ -2,6 +2,7 @@
 #include <bcse/world/replay.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <stdexcept>
 
@@ -9,7 +10,20 @@ namespace bcse::world {
 
 namespace {
 
+// Only regular files of bounded size: a FIFO would block, a device never end.
+void check_file(const std::filesystem::path& path, std::uintmax_t max_bytes) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(st)) throw std::runtime_error("replay: " + path.string() + " does not exist");
+  if (!std::filesystem::is_regular_file(st))
+    throw std::runtime_error("replay: " + path.string() + " is not a regular file (a folder, FIFO or device)");
+  if (std::filesystem::file_size(path, ec) > max_bytes)
+    throw std::runtime_error("replay: " + path.string() + " is larger than " + std::to_string(max_bytes >> 10) +
+                             " KiB, the limit for this file");
+}
+
 std::vector<double> read_numbers(const std::filesystem::path& path, std::size_t count) {
+  check_file(path, kMaxReplayTextBytes);
   std::ifstream in(path);
   if (!in) throw std::runtime_error("replay: cannot open " + path.string());
   std::vector<double> v;
@@ -54,8 +68,13 @@ ReplayRecording load_replay_folder(const std::filesystem::path& dir, double fps)
   }
   std::sort(names.begin(), names.end());
   if (names.empty()) throw std::runtime_error("replay: no *.color.png frames in " + dir.string());
+  if (names.size() > kMaxReplayFrames)
+    throw std::runtime_error("replay: " + dir.string() + " holds " + std::to_string(names.size()) +
+                             " frames, more than the limit of " + std::to_string(kMaxReplayFrames) +
+                             " (every frame is held in memory)");
   for (std::size_t i = 0; i < names.size(); ++i) {
     auto f = std::make_shared<RgbdFrame>();
+    for (const char* ext : {".color.png", ".depth.png"}) check_file(dir / (names[i] + ext), kMaxReplayImageBytes);
     f->color = read_png_rgb(dir / (names[i] + ".color.png"));
     f->depth = read_depth_png(dir / (names[i] + ".depth.png"));
     f->T_base_camera = read_pose_txt(dir / (names[i] + ".pose.txt"));

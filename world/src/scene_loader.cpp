@@ -1,5 +1,6 @@
 // Scene YAML -> Scene, collecting every problem with its file:line:column before throwing.
 #include "mesh_loader.hpp"
+#include "scene_checks.hpp"
 #include "templates.hpp"
 
 #include <bcse/world/scene.hpp>
@@ -85,6 +86,10 @@ class Reader {
     std::ostringstream os;
     os << file_ << ':' << (m.line + 1) << ':' << (m.column + 1) << ": error: " << what << ", " << expected;
     problems_.push_back(os.str());
+  }
+  void error(const SourcePos& p, const std::string& what, const std::string& expected) {
+    problems_.push_back(file_ + ':' + std::to_string(p.line) + ':' + std::to_string(p.column) + ": error: " + what +
+                        ", " + expected);
   }
   const std::vector<std::string>& problems() const { return problems_; }
   const std::string& file() const { return file_; }
@@ -684,6 +689,11 @@ Scene parse_scene(const std::string& text, const std::string& name, const std::f
     if (!root["objects"]) r.error(root.Mark(), "the scene has no objects", "expected an 'objects:' list");
     read_events(r, root["events"], scene);
     read_queries(r, root["queries"], scene);
+    // Where the bodies are and whether the events fit: only once every entry read well.
+    if (r.problems().empty()) {
+      for (const auto& p : detail::placement_problems(scene)) r.error(p.where, p.what, p.expected);
+      for (const auto& p : detail::event_fit_problems(scene)) r.error(p.where, p.what, p.expected);
+    }
   }
   if (!r.problems().empty()) {
     std::string msg = "invalid scene " + name + " (" + std::to_string(r.problems().size()) + " problems):";

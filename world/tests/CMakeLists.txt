@@ -13,13 +13,15 @@ add_executable(world_tests
   test_shipped_scenes.cpp
   test_replay.cpp
   test_image_io.cpp
-  test_ground_truth.cpp)
+  test_ground_truth.cpp
+  test_large_mesh.cpp)
 target_link_libraries(world_tests PRIVATE bcse_world GTest::gtest_main)
 target_compile_definitions(world_tests PRIVATE ${BCSE_WORLD_TEST_DEFS})
 # History.* renders whole event histories with the sensor model (about 2 minutes
-# each under the sanitizers): slow, so they run in the main build only.
-gtest_discover_tests(world_tests TEST_FILTER "-History.*" PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
-gtest_discover_tests(world_tests TEST_FILTER "History.*" PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
+# each under the sanitizers), the 1M-triangle scene takes 4-5 s and 380 MB here (more
+# under them): slow, so they run in the main build only.
+gtest_discover_tests(world_tests TEST_FILTER "-History.*:LargeMesh.Million*" PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(world_tests TEST_FILTER "History.*:LargeMesh.Million*" PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
 
 # The generator plays candidate scenes (without rendering the video): 10-20 s
 # each, over a minute under the sanitizers: slow.

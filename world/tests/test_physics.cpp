@@ -56,3 +56,13 @@ TEST(Physics, RayTestsReportBodiesAndBothFaces) {
   w.hold(s.find("block"));
   EXPECT_EQ(w.ray_test(Vec3(0.5, 0, 1), Vec3(0.5, 0, -1))->body, 0);  // held bodies are not in the world
 }
+
+// Containment the scene check allows is physically sound: nothing written inside a
+// basket, under a turned-over cup or on a shelf board is pushed out while settling.
+TEST(Physics, AllowedContainmentSettlesInPlace) {
+  const Scene s = load_scene(BCSE_WORLD_TEST_DIR "/scenes/good/containment.yaml");
+  World w(s);
+  for (std::size_t i = 0; i < s.bodies.size(); ++i)
+    EXPECT_LT((w.pose(static_cast<int>(i)).translation() - s.bodies[i].pose.translation()).norm(), 0.01)
+        << s.bodies[i].name << " moved while the scene settled";
+}

@@ -6,7 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 using namespace bcse::world;
 
@@ -108,4 +113,58 @@ TEST(Replay, MissingFolderOrFileIsAClearError) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("frame.pose.txt"), std::string::npos);
   }
+}
+
+namespace {
+
+std::string replay_error(const std::filesystem::path& dir) {
+  try {
+    load_replay_folder(dir);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+struct ScratchFolder {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                              ("bcse_replay_limits_" + std::to_string(::getpid()) + "_" + std::to_string(++count));
+  ScratchFolder() { std::filesystem::create_directories(dir); }
+  ~ScratchFolder() { std::filesystem::remove_all(dir); }
+  void intrinsics() const { std::ofstream(dir / "camera-intrinsics.txt") << "585 0 320\n0 585 240\n0 0 1\n"; }
+  static inline int count = 0;
+};
+
+}  // namespace
+
+// Bounds of a replay folder (world/README.md): each refusal names the file or folder.
+TEST(Replay, MoreFramesThanTheLimitAreRefusedBeforeReading) {
+  ScratchFolder s;
+  s.intrinsics();
+  for (std::size_t i = 0; i <= kMaxReplayFrames; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame-%06zu.color.png", i);
+    std::ofstream(s.dir / name);
+  }
+  EXPECT_EQ(replay_error(s.dir), "replay: " + s.dir.string() + " holds 2001 frames, more than the limit of 2000 "
+                                 "(every frame is held in memory)");
+}
+
+TEST(Replay, AFifoIsRefusedNotWaitedOn) {
+  ScratchFolder s;
+  ASSERT_EQ(::mkfifo((s.dir / "camera-intrinsics.txt").c_str(), 0600), 0);
+  EXPECT_EQ(replay_error(s.dir),
+            "replay: " + (s.dir / "camera-intrinsics.txt").string() + " is not a regular file (a folder, FIFO or device)");
+}
+
+TEST(Replay, AnImageLargerThanTheSideLimitIsRefusedFromItsHeader) {
+  ScratchFolder s;
+  s.intrinsics();
+  // A PNG signature and IHDR chunk only: 5000 x 5000 RGB, 8 bit (stb reads the size without the CRC).
+  const unsigned char png[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
+                               0, 0, 0x13, 0x88, 0, 0, 0x13, 0x88, 8, 2, 0, 0, 0, 0, 0, 0, 0};
+  std::ofstream(s.dir / "frame-000000.color.png", std::ios::binary).write(reinterpret_cast<const char*>(png), sizeof png);
+  std::ofstream(s.dir / "frame-000000.depth.png", std::ios::binary).write(reinterpret_cast<const char*>(png), sizeof png);
+  EXPECT_EQ(replay_error(s.dir), "cannot read " + (s.dir / "frame-000000.color.png").string() +
+                                     ": 5000 x 5000 pixels, more than 4096 a side");
 }

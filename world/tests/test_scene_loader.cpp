@@ -115,3 +115,33 @@ objects:
 TEST(SceneLoader, MissingFileIsASceneError) {
   EXPECT_THROW(load_scene("/nonexistent/scene.yaml"), SceneError);
 }
+
+// Written poses inside a basket, under a cup turned over and on a shelf board
+// are containment, not bodies inside each other: they load and stay put.
+TEST(SceneLoader, ContainmentInBasketsCoversAndShelvesIsAllowed) {
+  const Scene s = load_scene(fs::path(BCSE_WORLD_TEST_DIR) / "scenes" / "good" / "containment.yaml");
+  ASSERT_GE(s.find("ball"), 0);
+  ASSERT_GE(s.find("book"), 0);
+  EXPECT_FALSE(s.bodies[s.find("ball")].rest_on_support);
+  EXPECT_NEAR(s.bodies[s.find("book")].pose.translation().z(), 0.17, 1e-12);
+}
+
+// The same check that rejects bodies inside each other reads the written pose:
+// the ball moved 5 cm toward -x sits 1.5 cm into the basket's wall: refused with its line.
+TEST(SceneLoader, BodyPushedIntoABasketWallIsRefusedWithItsLine) {
+  std::ifstream in(fs::path(BCSE_WORLD_TEST_DIR) / "scenes" / "good" / "containment.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const std::string from = "position: [0.45, -0.25, 0.035]", to = "position: [0.40, -0.25, 0.035]";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), to);
+  try {
+    parse_scene(text, "containment.yaml", fs::path(BCSE_WORLD_TEST_DIR) / "scenes" / "good");
+    FAIL() << "accepted";
+  } catch (const SceneError& e) {
+    ASSERT_EQ(e.problems().size(), 1u) << e.what();
+    EXPECT_EQ(e.problems()[0], "containment.yaml:8:5: error: 'ball' is inside 'bin' by 1.5 cm, expected bodies apart or "
+                               "touching (containment in a basket, cup or shelf is fine)");
+  }
+}
