@@ -50,6 +50,16 @@ if(TARGET bcse AND TARGET bcse_robot_sim)
     BCSE_PROJECT_PIPELINES="${PROJECT_SOURCE_DIR}/pipelines" BCSE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
   gtest_discover_tests(main_job_slow_test PROPERTIES LABELS slow TIMEOUT 900 DISCOVERY_TIMEOUT 60)
 endif()
+# A 1M-triangle mesh in a scene, one episode of examples/past_sighting.yaml through the CLI.
+if(TARGET bcse AND TARGET bcse_robot_sim AND TARGET bcse_reasoner_oracle AND TARGET bcse_world)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_executable(large_mesh_episode_test large_mesh_episode_test.cpp)
+  target_link_libraries(large_mesh_episode_test PRIVATE bcse_world GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+  add_dependencies(large_mesh_episode_test bcse bcse_robot_sim bcse_reasoner_oracle)
+  target_compile_definitions(large_mesh_episode_test PRIVATE BCSE_BIN="${CMAKE_BINARY_DIR}/bin/bcse"
+    BCSE_PROJECT_PIPELINES="${PROJECT_SOURCE_DIR}/pipelines")
+  gtest_discover_tests(large_mesh_episode_test PROPERTIES LABELS slow TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+endif()
 # bcse bench end to end on fixture pipelines (fast: seconds).
 add_executable(bench_tests bench_test.cpp)
 target_link_libraries(bench_tests PRIVATE GTest::gtest GTest::gtest_main)

@@ -4,6 +4,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -27,6 +28,9 @@ std::shared_ptr<TriangleMesh> load_mesh_file(const std::filesystem::path& path, 
     const int base = static_cast<int>(mesh->vertices.size());
     for (unsigned i = 0; i < am->mNumVertices; ++i) {
       const aiVector3D& v = am->mVertices[i];
+      // NaN or inf would poison the bounds, the BVH and the vertex clustering.
+      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+        throw std::runtime_error("vertex " + std::to_string(mesh->vertices.size()) + " is not finite");
       mesh->vertices.emplace_back(static_cast<float>(v.x * scale.x()), static_cast<float>(v.y * scale.y()),
                                   static_cast<float>(v.z * scale.z()));
     }

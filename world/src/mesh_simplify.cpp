@@ -23,7 +23,8 @@ TriangleMesh cluster(const TriangleMesh& m, const Eigen::AlignedBox3f& box, doub
     const Eigen::Vector3d v = m.vertices[i].cast<double>();
     std::int64_t key = 0;
     for (int a = 0; a < 3; ++a) {
-      const auto c = std::clamp<std::int64_t>(static_cast<std::int64_t>((v[a] - lo[a]) / cell), 0, cells[a] - 1);
+      const double f = std::clamp((v[a] - lo[a]) / cell, 0.0, static_cast<double>(cells[a] - 1));  // NaN-safe cast below
+      const auto c = static_cast<std::int64_t>(f == f ? f : 0.0);
       key = key * cells[a] + c;
     }
     auto [it, added] = cluster_of_cell.try_emplace(key, static_cast<int>(sum.size()));
@@ -64,6 +65,7 @@ Simplified cluster_vertices(const TriangleMesh& mesh, std::size_t max_triangles)
   if (mesh.triangles.size() <= max_triangles || mesh.vertices.empty()) return {mesh, 0};
   Eigen::AlignedBox3f box;
   for (const auto& v : mesh.vertices) box.extend(v);
+  if (!box.sizes().allFinite()) return {mesh, 0};  // the mesh loader refuses such files; code may not
   const double side = std::max(1e-6, static_cast<double>(box.sizes().maxCoeff()));
   // A closed surface over a grid of n cells per side crosses about 6 n^2 cells
   // (a box), two triangles each: start there, then grow the cell by 25 % a pass.

@@ -63,12 +63,14 @@ inline std::filesystem::path write_large_mesh_scene(const std::filesystem::path&
   const int stacks = static_cast<int>(std::sqrt(triangles / 4.0));
   write_ply(uv_sphere(0.04, stacks, 2 * stacks), dir / "ball.ply");
   std::ofstream y(dir / "scene.yaml");
+  // The built-in scene's camera: a pose the arm reaches.
   y << "name: large_mesh\nseed: 3\n"
+       "camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0.0, 0.0]}\n"
        "objects:\n"
-       "  - {name: ball, type: mesh, file: ball.ply, position: [0.55, 0.05, 0.04]}\n"
-       "  - {name: block, type: box, size: [0.05, 0.05, 0.05], position: [0.55, -0.12]}\n"
+       "  - {name: ball, type: mesh, file: ball.ply, position: [0.42, 0.06, 0.04]}\n"
+       "  - {name: block, type: box, size: [0.05, 0.05, 0.05], position: [0.5, -0.12]}\n"
        "events:\n"
-       "  - {action: move, object: ball, to: [0.5, 0.15]}\n"
+       "  - {action: move, object: ball, to: [0.36, -0.05]}\n"
        "queries:\n"
        "  - {id: q1, instruction: pick up the ball that was moved, target: ball, expect: visible}\n";
   return dir / "scene.yaml";

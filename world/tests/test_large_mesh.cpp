@@ -9,7 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 #include <filesystem>
 #include <unistd.h>
@@ -64,16 +65,34 @@ TEST(LargeMesh, MillionTriangleMeshLoadsAndPlaysItsHistory) {
   // It rests where it was put, on the table (radius 4 cm).
   const Pose rest = world.pose(ball);
   EXPECT_NEAR(rest.translation().z(), 0.04, 0.01);
-  EXPECT_NEAR((rest.translation().head<2>() - Eigen::Vector2d(0.55, 0.05)).norm(), 0.0, 0.015);
+  EXPECT_NEAR((rest.translation().head<2>() - Eigen::Vector2d(0.42, 0.06)).norm(), 0.0, 0.015);
   HistoryOptions ho;
   ho.render_video = false;
   const History h = world.play_history(ho);
   const Pose end = world.pose(ball);
-  EXPECT_NEAR((end.translation().head<2>() - Eigen::Vector2d(0.5, 0.15)).norm(), 0.0, 0.03);
+  EXPECT_NEAR((end.translation().head<2>() - Eigen::Vector2d(0.36, -0.05)).norm(), 0.0, 0.03);
   EXPECT_NEAR(end.translation().z(), 0.04, 0.01);
   // The last frame shows the full-resolution ball.
   const RenderResult view = world.render(scene.T_base_camera);
   const auto id = Scene::instance_id(ball);
   EXPECT_GT(std::count(view.instance.data.begin(), view.instance.data.end(), id), 200);
+  fs::remove_all(dir);
+}
+
+// A NaN vertex would poison the bounds, the BVH and the clustering: the file is refused at its line.
+TEST(LargeMesh, NonFiniteVertexIsALocatedError) {
+  const fs::path dir = fs::temp_directory_path() / ("bcse_nan_mesh_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  TriangleMesh m = test::uv_sphere(0.03, 8, 16);
+  m.vertices[5].y() = std::numeric_limits<float>::quiet_NaN();
+  test::write_ply(m, dir / "bad.ply");
+  try {
+    parse_scene("objects:\n  - {name: rock, type: mesh, file: bad.ply, position: [0.5, 0.0]}\n", "nan_mesh.yaml", dir);
+    ADD_FAILURE() << "accepted";
+  } catch (const SceneError& e) {
+    ASSERT_EQ(e.problems().size(), 1u) << e.what();
+    EXPECT_EQ(e.problems()[0], "nan_mesh.yaml:2:36: error: mesh file 'bad.ply' of object 'rock' cannot be read (vertex 5 "
+                               "is not finite), expected an OBJ, STL or PLY file with triangles");
+  }
   fs::remove_all(dir);
 }
