@@ -17,7 +17,8 @@ constexpr std::size_t kMaxCollisionTriangles = 20000;
 /// size the triangle budget suggests and grows until the result fits, so the
 /// work is linear in the mesh per attempt. Every vertex moves by at most one
 /// cell diagonal (the returned `cell`), and the means stay inside the convex
-/// hull of the original. A mesh within the budget is returned unchanged.
+/// hull of the original. A mesh within the budget is returned unchanged; one that
+/// collapses (a sheet, a budget under 12) becomes the 12 triangles of its bounds' box.
 struct Simplified {
   TriangleMesh mesh;
   double cell = 0;  ///< grid cell edge used, metres; 0 when unchanged
