@@ -23,57 +23,6 @@ void mark(const VoxelLattice& L, const OrientedBox3& b, std::vector<char>& flag)
 
 }  // namespace
 
-std::vector<char> resting_unknown(const VoxelGrid& grid, double overhang) {
-  const VoxelLattice& L = grid.lattice;
-  std::vector<char> rest(L.size(), 0);
-  if (L.size() == 0 || grid.cells.size() != L.size()) return rest;
-  // Up each column: below the first observed cell the support is the map's floor.
-  for (int y = 0; y < L.ny; ++y)
-    for (int x = 0; x < L.nx; ++x) {
-      bool supported = true;
-      for (int z = 0; z < L.nz; ++z) {
-        const auto i = std::size_t(L.index(x, y, z));
-        const Cell c = grid.cells[i];
-        if (c == Cell::Free) supported = false;
-        else if (c == Cell::Occupied) supported = true;
-        else rest[i] = supported ? 1 : 0;
-      }
-    }
-  // Sideways by the overhang, layer by layer (a separable square max filter),
-  // into unknown cells only.
-  const int r = overhang > 0 ? int(std::ceil(overhang / L.voxel - 1e-9)) : 0;
-  if (r == 0) return rest;
-  std::vector<char> row(std::size_t(std::max(L.nx, L.ny)));
-  std::vector<char> grown = rest;
-  for (int z = 0; z < L.nz; ++z) {
-    for (int y = 0; y < L.ny; ++y) {  // along x
-      for (int x = 0; x < L.nx; ++x) row[std::size_t(x)] = rest[std::size_t(L.index(x, y, z))];
-      for (int x = 0, last = -1 - r; x < L.nx; ++x) {  // nearest set cell to the left
-        if (row[std::size_t(x)]) last = x;
-        if (x - last <= r) grown[std::size_t(L.index(x, y, z))] = 1;
-      }
-      for (int x = L.nx - 1, next = L.nx + r; x >= 0; --x) {  // and to the right
-        if (row[std::size_t(x)]) next = x;
-        if (next - x <= r) grown[std::size_t(L.index(x, y, z))] = 1;
-      }
-    }
-    for (int x = 0; x < L.nx; ++x) {  // then along y, from the x-grown layer
-      for (int y = 0; y < L.ny; ++y) row[std::size_t(y)] = grown[std::size_t(L.index(x, y, z))];
-      for (int y = 0, last = -1 - r; y < L.ny; ++y) {
-        if (row[std::size_t(y)]) last = y;
-        if (y - last <= r) rest[std::size_t(L.index(x, y, z))] = 1;
-      }
-      for (int y = L.ny - 1, next = L.ny + r; y >= 0; --y) {
-        if (row[std::size_t(y)]) next = y;
-        if (next - y <= r) rest[std::size_t(L.index(x, y, z))] = 1;
-      }
-    }
-  }
-  for (std::size_t i = 0; i < L.size(); ++i)
-    if (grid.cells[i] != Cell::Unknown) rest[i] = 0;
-  return rest;
-}
-
 MapObstacles map_obstacles(const VoxelGrid& grid, const CollisionPolicy& policy, const MapObstacleOptions& options) {
   MapObstacles out;
   out.unknown_blocks_arm = policy.unknown_blocks_arm;
@@ -83,7 +32,7 @@ MapObstacles map_obstacles(const VoxelGrid& grid, const CollisionPolicy& policy,
   for (const auto& b : options.known_free) mark(L, b, free);
   for (const auto& b : options.ignore) mark(L, b, ignored);
   const std::vector<char> resting =
-      options.rest_overhang >= 0 ? resting_unknown(grid, options.rest_overhang) : std::vector<char>{};
+      options.rest_overhang >= 0 ? bcse::resting_unknown(grid, options.rest_overhang) : std::vector<char>{};
   std::vector<Vec3> occupied, unknown;
   for (std::size_t i = 0; i < L.size(); ++i) {
     const Cell c = grid.cells[i];

@@ -1,6 +1,7 @@
 #include "antipodal.hpp"
 
 #include <bcse/robot/grasp_simulator.hpp>
+#include <bcse/robot/map_obstacles.hpp>
 #include <bcse/robot/robot_model.hpp>
 #include <bcse/roles/robot_driver.hpp>
 #include <bcse/robot/observation_pose.hpp>
@@ -45,12 +46,16 @@ StageSpec Antipodal::spec() {
           param_int("seeds", 120, 1, 10000, "contact seeds per virtual view"),
           param_int("approaches", 8, 1, 36, "gripper orientations about each closing axis"),
           param_int("min_support", 6, 1, 1000, "observed target points under each finger"),
-          param_double("finger_clearance", 0.01, 0.0, 0.05, "free opening beyond each contact (m)"),
+          param_double("finger_clearance", 0.015, 0.0, 0.05, "free opening beyond each contact (m)"),
           param_int("max_checks", 20, 1, 1000, "grasps checked for motion feasibility, in rank order"),
           param_int("min_target_points", 60, 1, 100000, "fewer target points: geometry incomplete"),
           param_double("max_unknown", 0.35, 0.0, 1.0, "larger unknown share around the target: geometry incomplete"),
           param_int("refinements", 2, 0, 8, "target-centred refinement views per episode (each counts as a view)"),
           param_double("refine_distance", 0.3, 0.1, 1.0, "camera distance of a refinement view from p* (m)"),
+          param_double("rest_overhang", 0.03, -1.0, 0.2,
+                       "objects rest on supports: unknown search-map space above observed free space blocks the "
+                       "gripper only within this sideways of unknown space standing on a support (m); negative: all "
+                       "unknown blocks (keep it equal to the driver's)"),
           param_bool("picture", true, "write grasps_<n>.png per call: target surface, candidates by score, the plan"),
       },
   };
@@ -79,6 +84,7 @@ void Antipodal::configure(const Params& p, Context&) {
   max_refinements_ = static_cast<int>(p.get_int("refinements"));
   refine_distance_ = p.get_double("refine_distance");
   picture_ = p.get_bool("picture");
+  rest_overhang_ = p.get_double("rest_overhang");
 }
 
 void Antipodal::reset(const EpisodeSpec&, Context& ctx) {
@@ -164,7 +170,12 @@ GraspProposal Antipodal::generate(const GraspRequest& req, Context& ctx) {
     fine_->integrate(frames_.back());
   }
 
-  const LocalGeometry geo{req.map, fine_.get(), CollisionPolicy{req.map.bounds(), false}};
+  LocalGeometry geo{req.map, fine_.get(), CollisionPolicy{req.map.bounds(), false}};
+  if (rest_overhang_ >= 0) {  // the driver's rule (robot_driver.sim's rest_overhang): the same cells block
+    const VoxelGrid grid = req.map.grid();
+    geo.rest_lattice = grid.lattice;
+    geo.resting = resting_unknown(grid, rest_overhang_);
+  }
   last_ = sample_grasps(geo, p, req.box, gripper_, options_, seed_ ^ (0x9E37ull * calls_));
   const SampleResult& s = last_;
 
@@ -225,7 +236,8 @@ GraspProposal Antipodal::generate(const GraspRequest& req, Context& ctx) {
     why << "no collision-free grasp on the target surface (" << geometry.str() << "; " << s.seeds << " seeds, "
         << s.pairs << " antipodal pairs, " << s.one_sided << " seeds with an axis to an unobserved far side; poses "
         << "rejected: " << s.rejected_neighbour << " neighbour between the fingers, " << s.rejected_support
-        << " too little target under a finger, " << s.rejected_collision << " fingers or palm in the map:";
+        << " too little target under a finger, " << s.rejected_faces
+        << " straight-down grasps meeting faces outside the friction cone, " << s.rejected_collision << " fingers or palm in the map:";
     for (const auto& [what, n] : s.blocked_by) why << " " << n << " " << what;
     why << ")";
     if (!try_refine(why.str())) out.reason = "abstain: " + why.str() + no_refine;

@@ -42,6 +42,7 @@ class Antipodal final : public GraspGenerator {
   int min_target_points_ = 60, max_checks_ = 20, max_refinements_ = 2;
   double max_unknown_ = 0.35, refine_distance_ = 0.3;
   bool picture_ = true;
+  double rest_overhang_ = 0.03;
 
   // per episode
   std::unique_ptr<FineMap> fine_;

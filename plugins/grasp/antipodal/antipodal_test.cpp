@@ -39,12 +39,17 @@ void lifts_in_nine_of_ten(const std::string& scene) {
 
 }  // namespace
 
-// KNOWN FAILURE (issue 11, open): from the first view the far-side finger lands in
-// unknown map space; after the refinement views the driver refuses the
-// candidates' paths through unknown space, so the generator abstains.
-// Run with --gtest_also_run_disabled_tests.
+TEST(Antipodal, LiftsACylinder) { lifts_in_nine_of_ten("single_cylinder.yaml"); }
+
+// KNOWN FAILURES (issue 11, open), measured with this build: the box lifts in 8
+// of 10 (the driver's 1 cm map refuses the approach of fingers the 3 mm local map
+// cleared, or every straight-down closing meets a face outside the cone); the
+// ball in 0 (planned every time, but the driver's 1 cm map refuses the fingers'
+// approach the local map cleared); the mug by its handle in 6 (3 more lift it by
+// its body); the pear in 0 (abstains: too few collision-free antipodal poses).
+// Run with --gtest_also_run_disabled_tests; BCSE_GRASP_TEST_OUT=<dir> writes the
+// grasps_<n>.png pictures of the last trial there.
 TEST(Antipodal, DISABLED_LiftsABox) { lifts_in_nine_of_ten("single_box.yaml"); }
-TEST(Antipodal, DISABLED_LiftsACylinder) { lifts_in_nine_of_ten("single_cylinder.yaml"); }
 TEST(Antipodal, DISABLED_LiftsASphere) { lifts_in_nine_of_ten("single_sphere.yaml"); }
 TEST(Antipodal, DISABLED_LiftsAMugByItsHandle) { lifts_in_nine_of_ten("single_mug.yaml"); }
 TEST(Antipodal, DISABLED_LiftsThePearMesh) { lifts_in_nine_of_ten("single_pear.yaml"); }

@@ -54,7 +54,9 @@ void Antipodal::picture(const GraspProposal& p, const Vec3& p_star, Context& ctx
   if (dir.empty()) return;
   Canvas c(400, p_star, 2 * options_.crop_radius);
   for (const Vec3& q : last_.cloud) c.dot(q, {170, 170, 170});
+  for (const Vec3& q : last_.object) c.dot(q, {150, 210, 150});
   for (const Vec3& q : last_.target) c.dot(q, {40, 160, 60});
+  for (const Vec3& q : last_.neighbours) c.dot(q, {240, 150, 40});  // on top: what blocks grasps
   double lo = 1, hi = 0;
   for (const Grasp& g : p.grasps) lo = std::min(lo, g.score), hi = std::max(hi, g.score);
   for (std::size_t i = std::min<std::size_t>(p.grasps.size(), 60); i-- > 0;) {  // best drawn last, on top

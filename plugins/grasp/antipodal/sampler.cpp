@@ -10,6 +10,7 @@
 #include <pcl/segmentation/extract_clusters.h>
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <cmath>
 #include <numbers>
@@ -65,7 +66,14 @@ std::optional<double> LocalGeometry::sdf(const Vec3& p) const {
   return map.tsdf(p);
 }
 
-bool LocalGeometry::blocks(const Vec3& p) const { return policy.blocks(state(p), p, BodyKind::Gripper); }
+bool LocalGeometry::blocks(const Vec3& p) const {
+  const Cell c = state(p);
+  if (c == Cell::Unknown && !resting.empty()) {
+    const auto i = rest_lattice.locate(p);
+    if (i && !resting[static_cast<std::size_t>(*i)]) return false;  // nothing resting can reach it
+  }
+  return policy.blocks(c, p, BodyKind::Gripper);
+}
 
 bool gripper_clear(const LocalGeometry& geo, const GripperGeometry& gr, const Grasp& g, double* clearance, std::string* why) {
   const Pose& T = g.T_base_grasp;
@@ -179,8 +187,11 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
   pcl::PointCloud<pcl::PointXYZ>::Ptr above(new pcl::PointCloud<pcl::PointXYZ>);
   std::vector<std::size_t> above_index;
   std::vector<Label> label(pooled->size(), Plane);
+  // The plane keeps its noisy upward-facing points a little above it (depth
+  // noise): they are not a neighbour standing between the fingers.
+  const double cos_up = std::cos(25 * kDeg);
   for (std::size_t i = 0; i < pooled->size(); ++i)
-    if (P(i).z() > out.support_height + 0.004) {
+    if (P(i).z() > out.support_height + 0.004 && !(P(i).z() < out.support_height + 0.012 && N(i).z() > cos_up)) {
       above->push_back(pcl::PointXYZ((*pooled)[i].x, (*pooled)[i].y, (*pooled)[i].z));
       above_index.push_back(i);
       label[i] = Other;
@@ -202,11 +213,21 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
     std::vector<int> cluster_of(above->size(), -1);
     for (std::size_t c = 0; c < clusters.size(); ++c)
       for (int i : clusters[c].indices) cluster_of[static_cast<std::size_t>(i)] = int(c);
-    std::vector<int> nn(1);
-    std::vector<float> d2(1);
+    // A few points on their own are speckle of the map's surface, not an object
+    // standing between the fingers: left out like the plane.
+    for (std::size_t c = 0; c < clusters.size(); ++c)
+      if (int(clusters[c].indices.size()) < o.min_cluster)
+        for (int i : clusters[c].indices) label[above_index[static_cast<std::size_t>(i)]] = Plane;
+    std::vector<int> nn;
+    std::vector<float> d2;
     const pcl::PointXYZ q(float(p_star.x()), float(p_star.y()), float(p_star.z()));
-    if (tree->nearestKSearch(q, 1, nn, d2) == 1 && d2[0] < 0.02 * 0.02) {
-      const int tc = cluster_of[static_cast<std::size_t>(nn[0])];
+    int tc = -1;  // p*'s component: that of its nearest point that is not speckle
+    const int found = tree->nearestKSearch(q, 32, nn, d2);
+    for (int k = 0; k < found && tc < 0 && d2[std::size_t(k)] < 0.02 * 0.02; ++k) {
+      const int c = cluster_of[static_cast<std::size_t>(nn[std::size_t(k)])];
+      if (int(clusters[std::size_t(c)].indices.size()) >= o.min_cluster) tc = c;
+    }
+    if (tc >= 0) {
       for (std::size_t j = 0; j < above->size(); ++j)
         if (cluster_of[j] == tc) {
           const std::size_t i = above_index[j];
@@ -215,8 +236,11 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
         }
     }
   }
-  for (std::size_t i = 0; i < pooled->size(); ++i)
+  for (std::size_t i = 0; i < pooled->size(); ++i) {
     if (is_target[i]) out.target.push_back(P(i));
+    else if (label[i] == TargetObject) out.object.push_back(P(i));
+    else if (label[i] == Other) out.neighbours.push_back(P(i));
+  }
   if (out.target.empty()) return out;
 
   pcl::KdTreeFLANN<pcl::PointNormal> tree;
@@ -367,8 +391,31 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
     qc.x = float(p_star.x()), qc.y = float(p_star.y()), qc.z = float(p_star.z());
     tree.radiusSearch(qc, 0.5 * Vec3(gr.finger_size.x(), gr.max_opening, gr.finger_size.z()).norm() + 0.04, near, d2);
     const double tip = gr.finger_centre_z + 0.5 * gr.finger_size.z();  // fingertips beyond the grasp origin
-    for (int r = 0; r < o.approaches; ++r) {
-      const double yaw = std::numbers::pi * r / o.approaches;
+    // Closing directions: `approaches` evenly over a half turn, and the two most
+    // common horizontal normal directions of the target's observed side faces
+    // (a box's faces, whatever its yaw).
+    std::vector<double> yaws;
+    for (int r = 0; r < o.approaches; ++r) yaws.push_back(std::numbers::pi * r / o.approaches);
+    {
+      constexpr int kBins = 36;  // 5 degrees over a half turn
+      std::array<int, kBins> hist{};
+      for (int j : near) {
+        const auto ju = static_cast<std::size_t>(j);
+        const Vec3 n = N(ju);
+        if (!is_target[ju] || std::abs(n.z()) > 0.5) continue;
+        double a = std::atan2(n.y(), n.x());
+        if (a < 0) a += std::numbers::pi;
+        ++hist[std::size_t(std::min(kBins - 1, int(a / std::numbers::pi * kBins)))];
+      }
+      for (int peak = 0; peak < 2; ++peak) {
+        const auto it = std::max_element(hist.begin(), hist.end());
+        if (*it < 2 * o.min_support) break;
+        const int b = int(it - hist.begin());
+        yaws.push_back((b + 0.5) * std::numbers::pi / kBins);
+        for (int k = -3; k <= 3; ++k) hist[std::size_t((b + k + kBins) % kBins)] = 0;  // the next peak is another face
+      }
+    }
+    for (const double yaw : yaws) {
       const Vec3 y(std::cos(yaw), std::sin(yaw), 0), z(0, 0, -1), x = y.cross(z);
       for (const double depth : {0.02, 0.035}) {
         const double zc = std::max(p_star.z() - depth, out.support_height + tip + 0.006);
@@ -382,6 +429,29 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
           lo = std::min(lo, d.dot(y)), hi = std::max(hi, d.dot(y));
         }
         if (hi < lo || hi - lo > max_span) continue;
+        // The faces the fingers meet must face them (inside the friction cone), as for
+        // a pair: a box closed across its diagonal meets two edges and squirts out.
+        // A side whose face was never observed (only the top's rim) is taken as
+        // the rim shows it.
+        int lo_in = 0, lo_all = 0, hi_in = 0, hi_all = 0;
+        const double cos_cone = std::cos(cone);
+        for (int j : near) {
+          const auto ju = static_cast<std::size_t>(j);
+          if (label[ju] != TargetObject) continue;
+          const Vec3 d = P(ju) - p_star;
+          if (std::abs(d.dot(x)) > 0.5 * gr.finger_size.x() || P(ju).z() < zc - tip || P(ju).z() > p_star.z() + 0.005)
+            continue;
+          Vec3 n = N(ju);
+          if (std::abs(n.z()) > 0.5) continue;  // a top or bottom face: the fingers slide along it
+          n.z() = 0;                            // the vertical fingers meet the face's horizontal part
+          n.normalize();
+          if (d.dot(y) < lo + 0.005) ++lo_all, lo_in += -n.dot(y) >= cos_cone;
+          if (d.dot(y) > hi - 0.005) ++hi_all, hi_in += n.dot(y) >= cos_cone;
+        }
+        if ((lo_all > 0 && lo_in < 0.6 * lo_all) || (hi_all > 0 && hi_in < 0.6 * hi_all)) {
+          ++out.rejected_faces;
+          continue;
+        }
         Grasp g;
         g.width = std::min(gr.max_opening, hi - lo + 2 * o.finger_clearance);
         g.T_base_grasp.linear().col(0) = x;

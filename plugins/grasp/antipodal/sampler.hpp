@@ -33,6 +33,7 @@ struct SamplerOptions {
   double friction_cone_deg = 20;  ///< half-angle of the friction cone
   double normal_radius = 0.01;    ///< m, PCL normal estimation neighbourhood
   double cluster_tolerance = 0.006;
+  int min_cluster = 20;           ///< smaller components are speckle, neither target nor neighbour
   int seeds = 120;                ///< contact seeds per virtual view
   int axes = 3;                   ///< closing axes per seed inside the cone
   int approaches = 8;             ///< orientations about the closing axis (as GPD)
@@ -58,6 +59,10 @@ struct LocalGeometry {
   const Map& map;
   const FineMap* fine = nullptr;
   CollisionPolicy policy;
+  /// Unknown search-map cells that may hold a resting object (bcse::resting_unknown
+  /// on rest_lattice); empty: every unknown cell counts. Only these block.
+  VoxelLattice rest_lattice{};
+  std::vector<char> resting{};
   std::optional<double> sdf(const Vec3& p) const;
   bool blocks(const Vec3& p) const;
   Cell state(const Vec3& p) const;
@@ -66,6 +71,8 @@ struct LocalGeometry {
 struct SampleResult {
   std::vector<Vec3> cloud;          ///< pooled local surface (for the picture)
   std::vector<Vec3> target;         ///< target surface points
+  std::vector<Vec3> object;         ///< the rest of the target's connected component
+  std::vector<Vec3> neighbours;     ///< points of other components above the support plane
   std::vector<Candidate> ranked;    ///< after NMS, best first
   int pooled_candidates = 0;        ///< before NMS (collision- and association-checked)
   int pairs = 0;                    ///< antipodal contact pairs found
@@ -74,6 +81,7 @@ struct SampleResult {
   int rejected_neighbour = 0;        ///< poses with a neighbour between the fingers
   int rejected_support = 0;         ///< poses with too little target under a finger
   int rejected_collision = 0;       ///< poses whose fingers or palm enter the map
+  int rejected_faces = 0;           ///< extent grasps whose fingers would meet faces outside the friction cone
   std::map<std::string, int> blocked_by;  ///< what blocked them first ("unknown (map) finger", ...)
   double support_height = 0;        ///< the support plane's height under p* (z, base frame)
 };

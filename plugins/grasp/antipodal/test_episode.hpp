@@ -115,7 +115,7 @@ struct Episode {
 
   Outcome run(int view_budget = 2, const OrientedBox3* box = nullptr) {
     Outcome o;
-    WithRobot ctx(grasp_h.context(), &driver);
+    WithRobot ctx(grasp_h.context(), &driver, std::getenv("BCSE_GRASP_TEST_OUT") ? fs::path(std::getenv("BCSE_GRASP_TEST_OUT")) : fs::path());
     for (int step = 0; step < 4; ++step) {
       const GraspRequest req{*map, p_star, box, &frame, o.views < view_budget};
       const GraspProposal p = grasps.generate(req, ctx);

@@ -83,7 +83,7 @@ class SimRobotDriver final : public RobotDriver {
   double history_speed_ = 1.0;
   bool render_noise_ = true;
   bool unknown_blocks_arm_ = false;
-  double rest_overhang_ = 0.03;  ///< robot::resting_unknown's overhang; negative: every unknown cell blocks
+  double rest_overhang_ = 0.03;  ///< bcse::resting_unknown's overhang; negative: every unknown cell blocks
 
   // per episode
   EpisodeSpec episode_;

@@ -56,6 +56,20 @@ ViewList keep_feasible(const std::vector<Pose>& candidates, const Map& map, cons
   RobotDriver* robot = ctx.robot();
   if (!robot) throw std::runtime_error(who + " needs a robot driver in the pipeline to check reachability");
   const CollisionPolicy policy{map.bounds(), false};
+  // Unknown space no resting object can reach holds nothing (the driver's rule).
+  VoxelLattice rest_lattice;
+  std::vector<char> resting;
+  if (f.rest_overhang >= 0) {
+    const VoxelGrid grid = map.grid();
+    rest_lattice = grid.lattice;
+    resting = resting_unknown(grid, f.rest_overhang);
+  }
+  const auto camera_blocked = [&](const Vec3& p) {
+    const Cell c = map.state(p);
+    if (c == Cell::Unknown && !resting.empty())
+      if (const auto i = rest_lattice.locate(p); i && !resting[static_cast<std::size_t>(*i)]) return false;
+    return policy.blocks(c, p, BodyKind::Gripper);
+  };
   ViewList out;
   int checks = 0, blocked = 0, far = 0, unreachable = 0;
   for (const Pose& T : candidates) {
@@ -66,7 +80,7 @@ ViewList keep_feasible(const std::vector<Pose>& candidates, const Map& map, cons
       continue;
     }
     // The camera body is gripper-like: unknown space inside the workspace blocks it.
-    if (policy.blocks(map.state(p), p, BodyKind::Gripper)) {
+    if (camera_blocked(p)) {
       ++blocked;
       continue;
     }
@@ -94,11 +108,14 @@ std::vector<ParamSpec> feasibility_params(int max_views, int max_checks) {
   return {param_double("max_reach", 0.85, 0.1, 5.0, "farthest camera position from the arm's base (m), checked first"),
           param_double("min_height", 0.05, -1.0, 5.0, "lowest camera height above the table (base z = 0) (m)"),
           param_int("max_checks", max_checks, 1, 10000, "driver reachability checks per call at most"),
-          param_int("max_views", max_views, 1, 10000, "feasible views returned at most")};
+          param_int("max_views", max_views, 1, 10000, "feasible views returned at most"),
+          param_double("rest_overhang", 0.03, -1.0, 0.2,
+                       "the camera is blocked by unknown map space only where a resting object could reach (within "
+                       "this sideways of unknown space standing on a support, m; the driver's rule); negative: by all")};
 }
 Feasibility read_feasibility(const Params& p) {
   return {p.get_double("max_reach"), p.get_double("min_height"), int(p.get_int("max_checks")),
-          int(p.get_int("max_views"))};
+          int(p.get_int("max_views")), p.get_double("rest_overhang")};
 }
 }  // namespace
 

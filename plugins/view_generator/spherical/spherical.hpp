@@ -26,6 +26,7 @@ struct Feasibility {
   double min_height = 0.05; ///< camera height above the base frame's z = 0 (the table) (m)
   int max_checks = 32;      ///< driver reachability checks per call (each may take a while)
   int max_views = 16;
+  double rest_overhang = 0.03;  ///< resting_unknown's overhang for the camera check; negative: all unknown blocks
 };
 
 /// Keeps candidates in order until `max_views` are feasible or `max_checks` driver checks ran.

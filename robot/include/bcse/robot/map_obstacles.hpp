@@ -33,19 +33,11 @@ struct MapObstacleOptions {
   /// Cells inside these boxes are left out whatever their state (the object
   /// between the fingers while grasping and lifting it).
   std::vector<OrientedBox3> ignore;
-  /// >= 0: unknown cells that no resting object can reach (resting_unknown with
+  /// >= 0: unknown cells that no resting object can reach (bcse::resting_unknown with
   /// this overhang) are free; negative: every unknown cell counts.
   double rest_overhang = -1;
 };
 
-/// The unknown cells that can hold part of an object at rest: objects stand on
-/// a support (the table, a shelf, another object), so in each column an unknown
-/// cell can hold one only if the nearest observed cell below it is occupied, or
-/// nothing below it was observed. Unknown space above observed free space (the
-/// room over a table seen from a low camera) holds nothing, except within
-/// `overhang` (m) sideways of such a column (a handle, a lying stem). One flag
-/// per lattice cell: 1 where an unknown cell may hold something.
-std::vector<char> resting_unknown(const VoxelGrid& grid, double overhang);
 
 MapObstacles map_obstacles(const VoxelGrid& grid, const CollisionPolicy& policy, const MapObstacleOptions& options = {});
 
