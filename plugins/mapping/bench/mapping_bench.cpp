@@ -2,8 +2,10 @@
 //   integrate: mapping.tsdf vs Open3D 0.16 VoxelBlockGrid, 6 mm, trunc 3 cm, both cores;
 //   render:    640x480 expected depth from the fused map vs VoxelBlockGrid::RayCast;
 //   unknown:   ray traversal with unknown length (TsdfVolume::cast) vs OctoMap castRay
-//              (unknown cells passed through) at 1 cm on maps of the same frames, one core.
+//              (unknown cells passed through) at 1 cm on maps of the same frames, one core;
+//   agreement: Chamfer distance between our surface and VoxelBlockGrid's (not a timing).
 // Run: build/bin/bench_mapping (after tools/bench-deps.sh for the Open3D cases).
+#include "../common/nearest.hpp"
 #include "../common/seven_scenes.hpp"
 #include "../tsdf/tsdf_map.hpp"
 #ifdef BCSE_BENCH_OCTOMAP
@@ -132,12 +134,17 @@ void BM_Open3dVbgIntegrate50Frames6mm(benchmark::State& state) {
 }
 BENCHMARK(BM_Open3dVbgIntegrate50Frames6mm)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
-void BM_Open3dVbgRayCast640x480(benchmark::State& state) {
+o3::t::geometry::VoxelBlockGrid& o3_fused() {
   static auto vbg = [] {
     auto g = o3_grid();
     for (std::size_t i = 0; i < frames().size(); ++i) o3_integrate(g, i);
     return g;
   }();
+  return vbg;
+}
+
+void BM_Open3dVbgRayCast640x480(benchmark::State& state) {
+  auto& vbg = o3_fused();
   const auto& f = o3_frames();
   auto blocks = vbg.GetUniqueBlockCoordinates(f.depth[25], f.intrinsic, f.extrinsic[25], 1000.0f, 6.0f, 5.0f);
   for (auto _ : state) {
@@ -146,6 +153,35 @@ void BM_Open3dVbgRayCast640x480(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Open3dVbgRayCast640x480)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
+
+// Not a timing: whether the two integrations above give the same surface.
+// Symmetric mean Chamfer distance (each nearest distance capped at the 3 cm
+// truncation) between our surface() and VoxelBlockGrid::ExtractPointCloud(3),
+// both over the same box; goal: under one voxel (6 mm).
+void BM_SurfaceAgreementWithOpen3d6mm(benchmark::State& state) {
+  const OrientedBox3 box = fused(0.006, 1).bounds();
+  std::vector<Vec3> ours, theirs;
+  for (const Vec3& p : fused(0.006, 1).surface().points)
+    if (box.contains(p)) ours.push_back(p);
+  const auto pos = o3_fused().ExtractPointCloud(3.0f).GetPointPositions().To(o3::core::Float32).Contiguous();
+  const float* q = pos.GetDataPtr<float>();
+  for (std::int64_t i = 0; i < pos.GetLength(); ++i) {
+    const Vec3 p(q[3 * i], q[3 * i + 1], q[3 * i + 2]);
+    if (box.contains(p)) theirs.push_back(p);
+  }
+  double acc = 0, comp = 0;
+  for (auto _ : state) {
+    const PointHash h_ours(ours, 0.012), h_theirs(theirs, 0.012);
+    acc = mean_nearest(ours, h_theirs, 0.03);
+    comp = mean_nearest(theirs, h_ours, 0.03);
+  }
+  state.counters["ours_points"] = double(ours.size());
+  state.counters["open3d_points"] = double(theirs.size());
+  state.counters["accuracy_mm"] = 1e3 * acc;
+  state.counters["completeness_mm"] = 1e3 * comp;
+  state.counters["chamfer_mm"] = 1e3 * 0.5 * (acc + comp);
+}
+BENCHMARK(BM_SurfaceAgreementWithOpen3d6mm)->Unit(benchmark::kMillisecond)->Iterations(1);
 #endif
 
 // Rays from a viewpoint none of the frames took (frame 25 moved back 0.4 m), on a

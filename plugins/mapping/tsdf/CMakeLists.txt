@@ -9,7 +9,7 @@ if(NOT EXISTS ${BCSE_MAPPING_SHARED_DIR} AND EXISTS ${PROJECT_SOURCE_DIR}/../../
 endif()
 
 if(BCSE_BUILD_TESTS)
-  bcse_add_plugin_test(mapping_tsdf_test PLUGIN bcse_mapping_tsdf SOURCES tsdf_test.cpp)
+  bcse_add_plugin_test(mapping_tsdf_test PLUGIN bcse_mapping_tsdf SOURCES tsdf_test.cpp tsdf_render_test.cpp)
 endif()
 if(BCSE_BUILD_TESTS AND TARGET bcse_world)  # bcse_world reads the 16-bit depth PNGs
   bcse_add_plugin_test(mapping_tsdf_shared_test PLUGIN bcse_mapping_tsdf

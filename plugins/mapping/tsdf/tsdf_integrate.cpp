@@ -80,6 +80,40 @@ __attribute__((target("avx2,fma"))) void avx2_range(const RowArgs& a, int x0, in
   scalar_range(a, x, x1, sdf, weight, state);
 }
 
+inline void scalar_free(const RowArgs& a, int x0, int x1, float* sdf, float* weight, std::uint8_t* state) {
+  for (int x = x0; x <= x1; ++x) {
+    const float w0 = weight[x];
+    const float s1 = (sdf[x] * w0 + a.trunc) / (w0 + 1.0f);
+    sdf[x] = s1;
+    weight[x] = std::min(w0 + 1.0f, a.max_weight);
+    state[x] = s1 > a.band ? kStateFree : s1 >= -a.band ? kStateOccupied : kStateNegative;
+  }
+}
+
+__attribute__((target("avx2,fma"))) void avx2_free(const RowArgs& a, int x0, int x1, float* sdf, float* weight,
+                                                    std::uint8_t* state) {
+  const __m256 one = _mm256_set1_ps(1.0f), trunc = _mm256_set1_ps(a.trunc), maxw = _mm256_set1_ps(a.max_weight);
+  const __m256 band = _mm256_set1_ps(a.band);
+  int x = x0;
+  for (; x + 7 <= x1; x += 8) {
+    const __m256 w0 = _mm256_loadu_ps(weight + x), s0 = _mm256_loadu_ps(sdf + x);
+    const __m256 w0p = _mm256_add_ps(w0, one);
+    const __m256 s1 = _mm256_div_ps(_mm256_fmadd_ps(s0, w0, trunc), w0p);
+    _mm256_storeu_ps(sdf + x, s1);
+    _mm256_storeu_ps(weight + x, _mm256_min_ps(w0p, maxw));
+    const int free_bits = _mm256_movemask_ps(_mm256_cmp_ps(s1, band, _CMP_GT_OQ));
+    if (free_bits == 0xff) {
+      std::memset(state + x, kStateFree, 8);
+      continue;
+    }
+    alignas(32) float v[8];
+    _mm256_store_ps(v, s1);
+    for (int k = 0; k < 8; ++k)
+      state[x + k] = v[k] > a.band ? kStateFree : v[k] >= -a.band ? kStateOccupied : kStateNegative;
+  }
+  scalar_free(a, x, x1, sdf, weight, state);
+}
+
 bool have_avx2() {
   static const bool yes = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
   return yes;
@@ -91,6 +125,13 @@ void integrate_row(const RowArgs& a, int x0, int x1, float* sdf, float* weight, 
     avx2_range(a, x0, x1, sdf, weight, state);
   else
     scalar_range(a, x0, x1, sdf, weight, state);
+}
+
+void integrate_free_row(const RowArgs& a, int x0, int x1, float* sdf, float* weight, std::uint8_t* state) {
+  if (have_avx2())
+    avx2_free(a, x0, x1, sdf, weight, state);
+  else
+    scalar_free(a, x0, x1, sdf, weight, state);
 }
 
 }  // namespace bcse::mapping

@@ -20,5 +20,8 @@ struct RowArgs {
 
 /// Updates voxels x0..x1 (inclusive) of one row.
 void integrate_row(const RowArgs& a, int x0, int x1, float* sdf, float* weight, std::uint8_t* state);
+/// The same update where every voxel x0..x1 is known to lie more than the
+/// truncation in front of valid depth: its new distance is the truncation.
+void integrate_free_row(const RowArgs& a, int x0, int x1, float* sdf, float* weight, std::uint8_t* state);
 
 }  // namespace bcse::mapping

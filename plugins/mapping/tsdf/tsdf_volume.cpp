@@ -84,6 +84,8 @@ void TsdfVolume::integrate(const DepthImage& depth, const CameraIntrinsics& k, c
   const double zmin = 1e-3, zmax = dmax + trunc_;
   const double W = k.width, H = k.height;
 
+  classify_bricks(d, k, T_cb, zmin);
+
   const int rows = lat_.ny * lat_.nz;
   tbb::parallel_for(tbb::blocked_range<int>(0, rows, 8), [&](const tbb::blocked_range<int>& r) {
     for (int row = r.begin(); row != r.end(); ++row) {
@@ -97,6 +99,9 @@ void TsdfVolume::integrate(const DepthImage& depth, const CameraIntrinsics& k, c
       keep_nonneg((W - 0.5 - k.cx) * a.z() - k.fx * a.x(), (W - 0.5 - k.cx) * bx.z() - k.fx * bx.x(), lo, hi);
       keep_nonneg(k.fy * a.y() + (k.cy + 0.5) * a.z(), k.fy * bx.y() + (k.cy + 0.5) * bx.z(), lo, hi);
       keep_nonneg((H - 0.5 - k.cy) * a.z() - k.fy * a.y(), (H - 0.5 - k.cy) * bx.z() - k.fy * bx.y(), lo, hi);
+      // A near-zero coefficient (an axis-aligned camera, up to rounding) puts a bound
+      // far beyond the row: clamp before converting.
+      lo = std::min(lo, double(lat_.nx)), hi = std::max(hi, -1.0);
       const int x0 = static_cast<int>(std::ceil(lo)), x1 = static_cast<int>(std::floor(hi));
       span_lo_[static_cast<std::size_t>(row)] = x0;
       span_hi_[static_cast<std::size_t>(row)] = x1;
@@ -104,10 +109,73 @@ void TsdfVolume::integrate(const DepthImage& depth, const CameraIntrinsics& k, c
       RowArgs args = base;
       args.ax = float(a.x()), args.ay = float(a.y()), args.az = float(a.z());
       const std::size_t off = static_cast<std::size_t>(lat_.index(0, y, z));
-      integrate_row(args, x0, x1, sdf_.data() + off, weight_.data() + off, state_.data() + off);
+      const std::uint8_t* cls = brick_class_.data() + (static_cast<std::size_t>(z / kBrick) * bn_[1] + y / kBrick) * bn_[0];
+      for (int b = x0 / kBrick; b <= x1 / kBrick; ++b) {
+        const int s0 = std::max(x0, b * kBrick), s1 = std::min(x1, b * kBrick + kBrick - 1);
+        if (cls[b] == kBrickFree)
+          integrate_free_row(args, s0, s1, sdf_.data() + off, weight_.data() + off, state_.data() + off);
+        else if (cls[b] == kBrickMixed)
+          integrate_row(args, s0, s1, sdf_.data() + off, weight_.data() + off, state_.data() + off);
+      }
     }
   });
   summarise_bricks();
+}
+
+void TsdfVolume::classify_bricks(const std::vector<float>& d, const CameraIntrinsics& k, const Pose& T_cb,
+                                 double zmin) {
+  // Depth bounds per 8x8 pixel tile (0 counts: a dropped pixel is never free space).
+  constexpr int kT = 8;
+  const int W = k.width, H = k.height, tw = (W + kT - 1) / kT, th = (H + kT - 1) / kT;
+  tile_min_.assign(static_cast<std::size_t>(tw) * th, std::numeric_limits<float>::infinity());
+  tile_max_.assign(tile_min_.size(), 0.0f);
+  for (int v = 0; v < H; ++v)
+    for (int u = 0; u < W; ++u) {
+      const std::size_t t = static_cast<std::size_t>(v / kT) * tw + u / kT;
+      const float z = d[static_cast<std::size_t>(v) * W + u];
+      tile_min_[t] = std::min(tile_min_[t], z);
+      tile_max_[t] = std::max(tile_max_[t], z);
+    }
+  brick_class_.resize(brick_.size());
+  const double eps = 1e-4;  // float rounding of the kernel's camera z
+  const int nby = bn_[1], nbx = bn_[0];
+  tbb::parallel_for(tbb::blocked_range<int>(0, bn_[2] * nby), [&](const tbb::blocked_range<int>& r) {
+    for (int bzy = r.begin(); bzy != r.end(); ++bzy) {
+      const int by = bzy % nby, bz = bzy / nby;
+      for (int bxi = 0; bxi < nbx; ++bxi) {
+        // The box of the brick's voxel centres, seen from the camera.
+        const int lo[3] = {bxi * kBrick, by * kBrick, bz * kBrick};
+        const int hi[3] = {std::min(lat_.nx, lo[0] + kBrick) - 1, std::min(lat_.ny, lo[1] + kBrick) - 1,
+                           std::min(lat_.nz, lo[2] + kBrick) - 1};
+        double zlo = 1e300, zhi = -1e300, ulo = 1e300, uhi = -1e300, vlo = 1e300, vhi = -1e300;
+        for (int q = 0; q < 8; ++q) {
+          const Vec3 p = T_cb * lat_.center((q & 1) ? hi[0] : lo[0], (q & 2) ? hi[1] : lo[1], (q & 4) ? hi[2] : lo[2]);
+          zlo = std::min(zlo, p.z()), zhi = std::max(zhi, p.z());
+          if (p.z() > 0) {
+            const double u = k.fx * p.x() / p.z() + k.cx, v = k.fy * p.y() / p.z() + k.cy;
+            ulo = std::min(ulo, u), uhi = std::max(uhi, u), vlo = std::min(vlo, v), vhi = std::max(vhi, v);
+          }
+        }
+        std::uint8_t c = kBrickMixed;
+        if (zlo > zmin) {
+          // Pixels the voxel centres can round to (one more each side for float rounding), in the image.
+          const int u0 = std::clamp(int(std::floor(ulo + 0.5)) - 1, 0, W - 1), u1 = std::clamp(int(std::floor(uhi + 0.5)) + 1, 0, W - 1);
+          const int v0 = std::clamp(int(std::floor(vlo + 0.5)) - 1, 0, H - 1), v1 = std::clamp(int(std::floor(vhi + 0.5)) + 1, 0, H - 1);
+          float dmin = std::numeric_limits<float>::infinity(), dmax = 0;
+          for (int tv = v0 / kT; tv <= v1 / kT; ++tv)
+            for (int tu = u0 / kT; tu <= u1 / kT; ++tu) {
+              dmin = std::min(dmin, tile_min_[static_cast<std::size_t>(tv) * tw + tu]);
+              dmax = std::max(dmax, tile_max_[static_cast<std::size_t>(tv) * tw + tu]);
+            }
+          if (dmax < zlo - trunc_ - eps)
+            c = kBrickSkip;  // behind every surface it projects onto, or no depth there
+          else if (dmin > zhi + trunc_ + eps)
+            c = kBrickFree;  // in front of every surface by more than the truncation
+        }
+        brick_class_[(static_cast<std::size_t>(bz) * nby + by) * nbx + bxi] = c;
+      }
+    }
+  });
 }
 
 void TsdfVolume::summarise_bricks() {
@@ -183,6 +251,10 @@ Map::Ray TsdfVolume::cast(const Vec3& o, const Vec3& dir, double max_range) cons
 }
 
 std::optional<double> TsdfVolume::surface_distance(const Vec3& o, const Vec3& dir, double max_range) const {
+  return march(o, dir, 0.0, max_range);
+}
+
+std::optional<double> TsdfVolume::march(const Vec3& o, const Vec3& dir, double t_begin, double t_end) const {
   const double s = lat_.voxel, bs = s * kBrick;
   const int n[3] = {lat_.nx, lat_.ny, lat_.nz};
   // The last voxel seen: observed or not, its sdf and the midpoint of its segment.
@@ -190,7 +262,7 @@ std::optional<double> TsdfVolume::surface_distance(const Vec3& o, const Vec3& di
   float prev_sdf = 0;
   double prev_t = 0;
   std::optional<double> hit;
-  traverse(o, dir, lat_.origin, bs, bn_, 0.0, max_range, [&](int bx, int by, int bz, double tb0, double tb1) {
+  traverse(o, dir, lat_.origin, bs, bn_, t_begin, t_end, [&](int bx, int by, int bz, double tb0, double tb1) {
     const std::uint8_t bits = brick_[(static_cast<std::size_t>(bz) * bn_[1] + by) * bn_[0] + bx];
     if (!(bits & (kHasOccupied | kHasNegative))) {
       // No surface inside: remember the voxel the ray leaves the brick through.
@@ -237,18 +309,83 @@ std::optional<double> TsdfVolume::surface_distance(const Vec3& o, const Vec3& di
   return hit;
 }
 
+std::vector<TsdfVolume::TileRange> TsdfVolume::surface_ranges(const CameraIntrinsics& k, const Pose& T, int tiles_x,
+                                                              int tiles_y) const {
+  std::vector<TileRange> tiles(static_cast<std::size_t>(tiles_x) * tiles_y);
+  const Eigen::Matrix3d Rt = T.linear().transpose();
+  const Vec3 c = T.translation();
+  const double bs = lat_.voxel * kBrick;
+  const Vec3 hi_all = lat_.origin + lat_.voxel * Vec3(lat_.nx, lat_.ny, lat_.nz);
+  auto cover = [&](int tx0, int tx1, int ty0, int ty1, float tmin, float tmax) {
+    for (int ty = ty0; ty <= ty1; ++ty)
+      for (int tx = tx0; tx <= tx1; ++tx) {
+        TileRange& r = tiles[static_cast<std::size_t>(ty) * tiles_x + tx];
+        r.t_min = std::min(r.t_min, tmin);
+        r.t_max = std::max(r.t_max, tmax);
+      }
+  };
+  for (int bz = 0; bz < bn_[2]; ++bz)
+    for (int by = 0; by < bn_[1]; ++by)
+      for (int bxi = 0; bxi < bn_[0]; ++bxi) {
+        if (!(brick_[(static_cast<std::size_t>(bz) * bn_[1] + by) * bn_[0] + bxi] & (kHasOccupied | kHasNegative))) continue;
+        const Vec3 lo = lat_.origin + bs * Vec3(bxi, by, bz), hi = (lo + Vec3::Constant(bs)).cwiseMin(hi_all);
+        // Any ray meets the brick no nearer than the camera's distance to the box,
+        // and no farther than its farthest corner.
+        const double tmin = (c - c.cwiseMax(lo).cwiseMin(hi)).norm();
+        double tmax = 0, umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
+        bool behind = false;
+        for (int q = 0; q < 8; ++q) {
+          const Vec3 w((q & 1) ? hi.x() : lo.x(), (q & 2) ? hi.y() : lo.y(), (q & 4) ? hi.z() : lo.z());
+          tmax = std::max(tmax, (w - c).norm());
+          const Vec3 p = Rt * (w - c);
+          if (p.z() <= 1e-9) {
+            behind = true;
+            continue;
+          }
+          const double u = k.fx * p.x() / p.z() + k.cx, v = k.fy * p.y() / p.z() + k.cy;
+          umin = std::min(umin, u), umax = std::max(umax, u), vmin = std::min(vmin, v), vmax = std::max(vmax, v);
+        }
+        // A brick reaching behind the image plane may project anywhere.
+        if (behind) {
+          cover(0, tiles_x - 1, 0, tiles_y - 1, float(tmin), float(tmax));
+          continue;
+        }
+        // Pixel u's ray passes through image coordinate u: it can meet the brick only if umin <= u <= umax.
+        const double tile = kTile;
+        if (umax < 0 || vmax < 0 || umin > k.width - 1 || vmin > k.height - 1) continue;
+        const int tx0 = std::max(0, int(std::floor(std::ceil(umin - 1e-6) / tile)));
+        const int tx1 = std::min(tiles_x - 1, int(std::floor((umax + 1e-6) / tile)));
+        const int ty0 = std::max(0, int(std::floor(std::ceil(vmin - 1e-6) / tile)));
+        const int ty1 = std::min(tiles_y - 1, int(std::floor((vmax + 1e-6) / tile)));
+        cover(tx0, tx1, ty0, ty1, float(tmin), float(tmax));
+      }
+  return tiles;
+}
+
 DepthImage TsdfVolume::render_depth(const CameraIntrinsics& k, const Pose& T) const {
   DepthImage out(k.width, k.height, 1, 0.0f);
+  const int tiles_x = (k.width + kTile - 1) / kTile, tiles_y = (k.height + kTile - 1) / kTile;
+  const std::vector<TileRange> tiles = surface_ranges(k, T, tiles_x, tiles_y);
   const Eigen::Matrix3d R = T.linear();
   const Vec3 o = T.translation();
+  // Starting this far before the nearest surface brick keeps the march exact: the
+  // first voxels it visits cannot hit, so they set its memory as a march from 0 would.
+  const double margin = 3 * std::sqrt(3.0) * lat_.voxel;
   tbb::parallel_for(tbb::blocked_range<int>(0, k.height, 4), [&](const tbb::blocked_range<int>& r) {
-    for (int v = r.begin(); v != r.end(); ++v)
+    for (int v = r.begin(); v != r.end(); ++v) {
+      const TileRange* row = tiles.data() + static_cast<std::size_t>(v / kTile) * tiles_x;
       for (int u = 0; u < k.width; ++u) {
+        const TileRange& tr = row[u / kTile];
+        if (!(tr.t_min <= tr.t_max)) continue;  // no surface brick projects here
         Vec3 dc((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
         dc.normalize();
-        const auto t = surface_distance(o, R * dc, k.max_depth / dc.z());
+        const double t0 = std::max(0.0, double(tr.t_min) - margin);
+        const double t1 = std::min(k.max_depth / dc.z(), double(tr.t_max) + margin);
+        if (!(t0 < t1)) continue;
+        const auto t = march(o, R * dc, t0, t1);
         if (t) out.at(u, v) = static_cast<float>(*t * dc.z());
       }
+    }
   });
   return out;
 }

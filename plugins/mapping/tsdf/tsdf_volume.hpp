@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace bcse::mapping {
@@ -52,7 +53,20 @@ class TsdfVolume {
 
  private:
   enum BrickBits : std::uint8_t { kHasUnknown = 1, kHasFree = 2, kHasOccupied = 4, kHasNegative = 8 };
+  static constexpr int kTile = 8;  ///< render_depth bounds its rays per kTile x kTile pixels
+  struct TileRange {
+    float t_min = std::numeric_limits<float>::infinity(), t_max = -std::numeric_limits<float>::infinity();
+  };
+  /// Per image tile, the distances along its rays between which surface bricks lie.
+  std::vector<TileRange> surface_ranges(const CameraIntrinsics& k, const Pose& T, int tiles_x, int tiles_y) const;
+  /// surface_distance over t in [t_begin, t_end].
+  std::optional<double> march(const Vec3& o, const Vec3& dir, double t_begin, double t_end) const;
   void summarise_bricks();
+  /// Sorts the bricks for one frame: skipped (every voxel behind the surface by more
+  /// than the truncation, or without depth), free space (every voxel in front by
+  /// more), or mixed (the full per-voxel update).
+  void classify_bricks(const std::vector<float>& depth, const CameraIntrinsics& k, const Pose& T_cb, double zmin);
+  enum BrickClass : std::uint8_t { kBrickSkip = 0, kBrickFree = 1, kBrickMixed = 2 };
   std::int64_t brick_of(int x, int y, int z) const {
     return (static_cast<std::int64_t>(z / kBrick) * bn_[1] + y / kBrick) * bn_[0] + x / kBrick;
   }
@@ -64,6 +78,8 @@ class TsdfVolume {
   std::vector<int> span_lo_, span_hi_;  ///< per row (y, z): voxels the last frame updated
   int bn_[3] = {0, 0, 0};
   std::vector<std::uint8_t> brick_;
+  std::vector<std::uint8_t> brick_class_;  ///< per brick, for the frame being integrated
+  std::vector<float> tile_min_, tile_max_;  ///< depth bounds per 8x8 pixel tile of that frame
 };
 
 }  // namespace bcse::mapping
