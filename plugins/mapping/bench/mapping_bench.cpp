@@ -20,6 +20,8 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include <sys/resource.h>
+
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -53,6 +55,21 @@ const TsdfMap& fused(double voxel, std::size_t stride) {
   return *m;
 }
 
+// CPU time of the whole process (every thread), in seconds: on a shared machine
+// steadier than wall time, and what both cores together spend.
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+struct CpuMeter {
+  benchmark::State& state;
+  const char* name;
+  double per;  // divides the CPU time per iteration (e.g. frames)
+  double t0 = process_cpu_s();
+  ~CpuMeter() { state.counters[name] = 1e3 * (process_cpu_s() - t0) / (double(state.iterations()) * per); }
+};
+
 // Wall time per frame (real time: both cores work).
 void per_frame(benchmark::State& state, std::size_t n) {
   state.counters["frames"] = double(n);
@@ -62,6 +79,7 @@ void per_frame(benchmark::State& state, std::size_t n) {
 
 void BM_TsdfIntegrate50Frames6mm(benchmark::State& state) {
   const auto& f = frames();
+  CpuMeter cpu{state, "cpu_ms_per_frame", double(f.size())};
   for (auto _ : state) {
     TsdfMap map(tsdf_config(0.006));
     for (const auto& fr : f) map.integrate(fr, nullptr);
@@ -74,6 +92,7 @@ BENCHMARK(BM_TsdfIntegrate50Frames6mm)->Unit(benchmark::kMillisecond)->Iteration
 void BM_TsdfRenderDepth640x480(benchmark::State& state) {
   const TsdfMap& map = fused(0.006, 1);
   const RgbdFrame& fr = frames()[25];
+  CpuMeter cpu{state, "cpu_ms", 1.0};
   for (auto _ : state) benchmark::DoNotOptimize(map.render_depth(fr.intrinsics, fr.T_base_camera).data.data());
 }
 BENCHMARK(BM_TsdfRenderDepth640x480)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
@@ -125,6 +144,7 @@ void o3_integrate(o3::t::geometry::VoxelBlockGrid& vbg, std::size_t i) {
 
 void BM_Open3dVbgIntegrate50Frames6mm(benchmark::State& state) {
   o3_frames();
+  CpuMeter cpu{state, "cpu_ms_per_frame", double(frames().size())};
   for (auto _ : state) {
     auto vbg = o3_grid();
     for (std::size_t i = 0; i < frames().size(); ++i) o3_integrate(vbg, i);
@@ -147,6 +167,7 @@ void BM_Open3dVbgRayCast640x480(benchmark::State& state) {
   auto& vbg = o3_fused();
   const auto& f = o3_frames();
   auto blocks = vbg.GetUniqueBlockCoordinates(f.depth[25], f.intrinsic, f.extrinsic[25], 1000.0f, 6.0f, 5.0f);
+  CpuMeter cpu{state, "cpu_ms", 1.0};
   for (auto _ : state) {
     auto r = vbg.RayCast(blocks, f.intrinsic, f.extrinsic[25], 640, 480, {"depth"}, 1000.0f, 0.1f, 6.0f, 3.0f, 5.0f);
     benchmark::DoNotOptimize(r);

@@ -69,4 +69,54 @@ inline bool traverse(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const E
   }
 }
 
+/// traverse() for callers that walk many grids along one ray: `inv` holds 1 / d
+/// per axis (any value where d is 0), so no division is left per call.
+template <class F>
+inline bool traverse_inv(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& inv,
+                         const Eigen::Vector3d& origin, double s, const int n[3], double t0, double t1, F&& f) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  int i[3], step[3];
+  double tmax[3], tdelta[3];
+  for (int a = 0; a < 3; ++a) {
+    const double lo = origin[a], hi = origin[a] + s * n[a];
+    if (d[a] == 0.0) {
+      if (o[a] < lo || o[a] > hi) return true;
+      continue;
+    }
+    double ta = (lo - o[a]) * inv[a], tb = (hi - o[a]) * inv[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  if (!(t0 <= t1)) return true;
+  const double is = 1.0 / s;
+  for (int a = 0; a < 3; ++a) {
+    i[a] = std::clamp(static_cast<int>(std::floor((o[a] + d[a] * t0 - origin[a]) * is)), 0, n[a] - 1);
+    if (d[a] > 0) {
+      step[a] = 1;
+      tmax[a] = (origin[a] + (i[a] + 1) * s - o[a]) * inv[a];
+      tdelta[a] = s * inv[a];
+    } else if (d[a] < 0) {
+      step[a] = -1;
+      tmax[a] = (origin[a] + i[a] * s - o[a]) * inv[a];
+      tdelta[a] = -s * inv[a];
+    } else {
+      step[a] = 0;
+      tmax[a] = inf;
+      tdelta[a] = inf;
+    }
+  }
+  double t = t0;
+  for (;;) {
+    const int a = tmax[0] < tmax[1] ? (tmax[0] < tmax[2] ? 0 : 2) : (tmax[1] < tmax[2] ? 1 : 2);
+    const double tn = std::max(t, std::min(tmax[a], t1));
+    if (!f(i[0], i[1], i[2], t, tn)) return false;
+    if (tmax[a] >= t1) return true;
+    t = tn;
+    i[a] += step[a];
+    if (i[a] < 0 || i[a] >= n[a]) return true;
+    tmax[a] += tdelta[a];
+  }
+}
+
 }  // namespace bcse::mapping

@@ -171,15 +171,21 @@ TEST(TsdfRender, SkippingToTheSurfaceBricksChangesNoPixel) {
   const auto k = intrinsics();
   for (const Pose& T : {view(0, 0), view(25, 70, 0.5), view(60, 200, 0.3), look_at(Vec3(0.2, 0.1, 0.2))}) {
     const DepthImage d = map.render_depth(k, T);
-    int hits = 0;
+    int hits = 0, ties = 0;
     for (int v = 0; v < k.height; ++v)
       for (int u = 0; u < k.width; ++u) {
         const Vec3 dc = pixel_dir(k, u, v).normalized();
         const auto t = map.volume().surface_distance(T.translation(), T.linear() * dc, k.max_depth / dc.z());
-        // Exact but for rays that run along voxel edges, where rounding may order a tie differently.
-        ASSERT_NEAR(d.at(u, v), t ? float(*t * dc.z()) : 0.0f, 0.05 * kVoxel) << u << "," << v;
-        hits += t.has_value();
+        ASSERT_EQ(d.at(u, v) > 0, t.has_value()) << u << "," << v;
+        if (!t) continue;
+        ++hits;
+        // Equal, but where a ray crosses a voxel edge exactly: starting the walk elsewhere
+        // may round that tie the other way and read the other voxel.
+        const double e = std::abs(d.at(u, v) - *t * dc.z());
+        EXPECT_LT(e, 1.5 * kVoxel) << u << "," << v;
+        ties += e > 1e-6;
       }
     EXPECT_GT(hits, 1000);
+    EXPECT_LE(ties, 2) << "pose " << T.translation().transpose();
   }
 }

@@ -46,6 +46,8 @@ TsdfVolume::TsdfVolume(const VoxelLattice& lattice, double truncation, double ma
   bn_[1] = (lat_.ny + kBrick - 1) / kBrick;
   bn_[2] = (lat_.nz + kBrick - 1) / kBrick;
   brick_.assign(static_cast<std::size_t>(bn_[0]) * bn_[1] * bn_[2], kHasUnknown);
+  for (int a = 0; a < 3; ++a) sn_[a] = ((a == 0 ? lat_.nx : a == 1 ? lat_.ny : lat_.nz) + kSub - 1) / kSub;
+  sub_.assign(static_cast<std::size_t>(sn_[0]) * sn_[1] * sn_[2], kHasUnknown);
   span_lo_.assign(static_cast<std::size_t>(lat_.ny) * lat_.nz, 0);
   span_hi_.assign(span_lo_.size(), -1);
 }
@@ -187,19 +189,32 @@ void TsdfVolume::summarise_bricks() {
       for (int bxi = 0; bxi < nbx; ++bxi) {
         const int x0 = bxi * kBrick, x1 = std::min(lat_.nx, x0 + kBrick);
         // Only bricks the last frame touched can have changed.
-        bool touched = false;
+        bool touched = brick_class_[(static_cast<std::size_t>(bz) * nby + by) * nbx + bxi] != kBrickSkip;
         for (int z = z0; z < z1 && !touched; ++z)
           for (int y = y0; y < y1 && !touched; ++y) {
             const std::size_t row = static_cast<std::size_t>(z) * lat_.ny + y;
             touched = span_lo_[row] < x1 && span_hi_[row] >= x0 && span_lo_[row] <= span_hi_[row];
           }
         if (!touched) continue;
-        unsigned bits = 0;
+        unsigned sub[8] = {0, 0, 0, 0, 0, 0, 0, 0};  // the brick's 2 x 2 x 2 blocks
         for (int z = z0; z < z1; ++z)
           for (int y = y0; y < y1; ++y) {
             const std::uint8_t* st = state_.data() + lat_.index(0, y, z);
-            for (int x = x0; x < x1; ++x) bits |= 1u << st[x];
+            unsigned* row = sub + ((z - z0) / kSub) * 4 + ((y - y0) / kSub) * 2;
+            const int xm = std::min(x1, x0 + kSub);
+            unsigned lo = 0, hi = 0;
+            for (int x = x0; x < xm; ++x) lo |= 1u << st[x];
+            for (int x = xm; x < x1; ++x) hi |= 1u << st[x];
+            row[0] |= lo;
+            row[1] |= hi;
           }
+        unsigned bits = 0;
+        for (int q = 0; q < 8; ++q) {
+          const int sx = 2 * bxi + (q & 1), sy = 2 * by + ((q >> 1) & 1), sz = 2 * bz + (q >> 2);
+          if (sx < sn_[0] && sy < sn_[1] && sz < sn_[2])
+            sub_[(static_cast<std::size_t>(sz) * sn_[1] + sy) * sn_[0] + sx] = static_cast<std::uint8_t>(sub[q]);
+          bits |= sub[q];
+        }
         brick_[(static_cast<std::size_t>(bz) * nby + by) * nbx + bxi] = static_cast<std::uint8_t>(bits);
       }
     }
@@ -255,55 +270,101 @@ std::optional<double> TsdfVolume::surface_distance(const Vec3& o, const Vec3& di
 }
 
 std::optional<double> TsdfVolume::march(const Vec3& o, const Vec3& dir, double t_begin, double t_end) const {
-  const double s = lat_.voxel, bs = s * kBrick;
+  const double s = lat_.voxel;
   const int n[3] = {lat_.nx, lat_.ny, lat_.nz};
+  constexpr std::uint8_t kSurface = kHasOccupied | kHasNegative;
   // The last voxel seen: observed or not, its sdf and the midpoint of its segment.
   bool prev_seen = false;
   float prev_sdf = 0;
   double prev_t = 0;
+  // After a skipped block the last voxel is the one the ray left it through: read
+  // only when a voxel is next visited (most skips are followed by more skips).
+  bool pending = false;
+  double skip_t0 = 0, skip_t1 = 0;
+  auto resolve = [&] {
+    pending = false;
+    const Vec3 g = (o + dir * std::max(skip_t0, skip_t1 - 1e-6 * s) - lat_.origin) * (1.0 / s);
+    const int x = std::clamp(int(std::floor(g.x())), 0, n[0] - 1), y = std::clamp(int(std::floor(g.y())), 0, n[1] - 1),
+              z = std::clamp(int(std::floor(g.z())), 0, n[2] - 1);
+    const auto j = static_cast<std::size_t>(lat_.index(x, y, z));
+    prev_seen = weight_[j] > 0;
+    prev_sdf = prev_seen ? sdf_[j] : 0.0f;
+    const Vec3 lo = lat_.origin + s * Vec3(x, y, z);
+    double ta = t_begin, tb = t_end;
+    prev_t = clip_to_box(o, dir, lo, lo + Vec3::Constant(s), ta, tb) ? 0.5 * (ta + tb)
+                                                                     : std::max(skip_t0, skip_t1 - 0.5 * s);
+  };
+  const Vec3 inv = dir.cwiseInverse();
+  const double is = 1.0 / s;
+  // sdf_at without its divisions and optionals: trilinear where all 8 neighbours are observed.
+  auto field = [&](const Vec3& p, double fallback) {
+    const Vec3 g = (p - lat_.origin) * is - Vec3::Constant(0.5);
+    const int x0 = int(std::floor(g.x())), y0 = int(std::floor(g.y())), z0 = int(std::floor(g.z()));
+    if (x0 < 0 || y0 < 0 || z0 < 0 || x0 + 1 >= n[0] || y0 + 1 >= n[1] || z0 + 1 >= n[2]) return sdf_at(p).value_or(fallback);
+    const double fx = g.x() - x0, fy = g.y() - y0, fz = g.z() - z0;
+    const std::size_t j0 = static_cast<std::size_t>(lat_.index(x0, y0, z0));
+    const std::size_t sy = static_cast<std::size_t>(n[0]), sz = sy * static_cast<std::size_t>(n[1]);
+    const std::size_t j[8] = {j0, j0 + 1, j0 + sy, j0 + sy + 1, j0 + sz, j0 + sz + 1, j0 + sz + sy, j0 + sz + sy + 1};
+    double acc = 0;
+    for (int c = 0; c < 8; ++c) {
+      if (weight_[j[c]] <= 0) return sdf_at(p).value_or(fallback);
+      const int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
+      acc += (dx ? fx : 1 - fx) * (dy ? fy : 1 - fy) * (dz ? fz : 1 - fz) * sdf_[j[c]];
+    }
+    return acc;
+  };
   std::optional<double> hit;
-  traverse(o, dir, lat_.origin, bs, bn_, t_begin, t_end, [&](int bx, int by, int bz, double tb0, double tb1) {
-    const std::uint8_t bits = brick_[(static_cast<std::size_t>(bz) * bn_[1] + by) * bn_[0] + bx];
-    if (!(bits & (kHasOccupied | kHasNegative))) {
-      // No surface inside: remember the voxel the ray leaves the brick through.
-      const auto j = lat_.locate(o + dir * std::max(tb0, tb1 - 1e-6 * s));
-      prev_seen = j && weight_[*j] > 0;
-      prev_sdf = prev_seen ? sdf_[*j] : 0.0f;
-      prev_t = std::max(tb0, tb1 - 0.5 * s);
+  auto voxel = [&](std::size_t j, double t0, double t1) {
+    if (pending) resolve();
+    const double tm = 0.5 * (t0 + t1);
+    if (weight_[j] > 0) {
+      const float sd = sdf_[j];
+      if (prev_seen && prev_sdf > 0) {
+        if (sd > 0) {
+          prev_sdf = sd;
+          prev_t = tm;
+          return true;
+        }
+        // Bracketed: one secant step on the interpolated field.
+        const double fa = field(o + dir * prev_t, prev_sdf);
+        const double fb = field(o + dir * tm, sd);
+        const double f = (fa > 0 && fb <= 0 && fa - fb > 0) ? fa / (fa - fb) : prev_sdf / double(prev_sdf - sd);
+        hit = prev_t + f * (tm - prev_t);
+        return false;
+      }
+      if (sd >= -band_ && sd <= band_) {  // an occupied cell not reached from the positive side
+        hit = t0;
+        return false;
+      }
+      prev_seen = true;
+      prev_sdf = sd;
+    } else {
+      prev_seen = false;
+    }
+    prev_t = tm;
+    return true;
+  };
+  // Bricks, then their 4^3 blocks, then voxels: only blocks holding a surface are walked voxel by voxel.
+  traverse_inv(o, dir, inv, lat_.origin, s * kBrick, bn_, t_begin, t_end, [&](int bx, int by, int bz, double tb0, double tb1) {
+    if (!(brick_[(static_cast<std::size_t>(bz) * bn_[1] + by) * bn_[0] + bx] & kSurface)) {
+      pending = true, skip_t0 = tb0, skip_t1 = tb1;
       return true;
     }
-    const int base[3] = {bx * kBrick, by * kBrick, bz * kBrick};
-    const int m[3] = {std::min(kBrick, n[0] - base[0]), std::min(kBrick, n[1] - base[1]), std::min(kBrick, n[2] - base[2])};
-    const Vec3 sub = lat_.origin + s * Vec3(base[0], base[1], base[2]);
-    return traverse(o, dir, sub, s, m, tb0, tb1, [&](int x, int y, int z, double t0, double t1) {
-      const auto j = static_cast<std::size_t>(lat_.index(base[0] + x, base[1] + y, base[2] + z));
-      const double tm = 0.5 * (t0 + t1);
-      if (weight_[j] > 0) {
-        const float sd = sdf_[j];
-        if (prev_seen && prev_sdf > 0) {
-          if (sd > 0) {
-            prev_sdf = sd;
-            prev_t = tm;
-            return true;
-          }
-          // Bracketed: one secant step on the interpolated field.
-          const double fa = sdf_at(o + dir * prev_t).value_or(prev_sdf);
-          const double fb = sdf_at(o + dir * tm).value_or(sd);
-          const double f = (fa > 0 && fb <= 0 && fa - fb > 0) ? fa / (fa - fb) : prev_sdf / double(prev_sdf - sd);
-          hit = prev_t + f * (tm - prev_t);
-          return false;
-        }
-        if (sd >= -band_ && sd <= band_) {  // an occupied cell not reached from the positive side
-          hit = t0;
-          return false;
-        }
-        prev_seen = true;
-        prev_sdf = sd;
-      } else {
-        prev_seen = false;
+    const int sb[3] = {bx * 2, by * 2, bz * 2};
+    const int sm[3] = {std::min(2, sn_[0] - sb[0]), std::min(2, sn_[1] - sb[1]), std::min(2, sn_[2] - sb[2])};
+    const Vec3 b_org = lat_.origin + (s * kSub) * Vec3(sb[0], sb[1], sb[2]);
+    return traverse_inv(o, dir, inv, b_org, s * kSub, sm, tb0, tb1, [&](int sx, int sy, int sz, double ts0, double ts1) {
+      const int gs[3] = {sb[0] + sx, sb[1] + sy, sb[2] + sz};
+      if (!(sub_[(static_cast<std::size_t>(gs[2]) * sn_[1] + gs[1]) * sn_[0] + gs[0]] & kSurface)) {
+        pending = true, skip_t0 = ts0, skip_t1 = ts1;
+        return true;
       }
-      prev_t = tm;
-      return true;
+      const int base[3] = {gs[0] * kSub, gs[1] * kSub, gs[2] * kSub};
+      const int m[3] = {std::min(kSub, n[0] - base[0]), std::min(kSub, n[1] - base[1]), std::min(kSub, n[2] - base[2])};
+      const Vec3 v_org = lat_.origin + s * Vec3(base[0], base[1], base[2]);
+      return traverse_inv(o, dir, inv, v_org, s, m, ts0, ts1, [&](int x, int y, int z, double t0, double t1) {
+        return voxel(static_cast<std::size_t>(lat_.index(base[0] + x, base[1] + y, base[2] + z)), t0, t1);
+      });
     });
   });
   return hit;

@@ -1,8 +1,11 @@
 // A dense truncated signed distance volume with weights over an axis-aligned
 // box in the base frame. Structure of arrays (sdf, weight, cell state in three
 // flat arrays, x fastest) so integration runs down contiguous rows with SIMD;
-// 8^3 bricks summarise which states they hold so casts skip uniform space.
+// 8^3 bricks (and their 4^3 blocks) summarise which states they hold so casts
+// skip uniform space.
 #pragma once
+
+#include "huge_pages.hpp"
 
 #include <bcse/roles/mapping.hpp>
 
@@ -16,6 +19,7 @@ namespace bcse::mapping {
 class TsdfVolume {
  public:
   static constexpr int kBrick = 8;  ///< brick edge in voxels
+  static constexpr int kSub = 4;    ///< edge of the blocks a brick splits into, in voxels
 
   /// `truncation` must exceed the voxel edge (else nothing can be free).
   TsdfVolume(const VoxelLattice& lattice, double truncation, double max_weight);
@@ -73,11 +77,13 @@ class TsdfVolume {
 
   VoxelLattice lat_;
   float trunc_, max_weight_, band_;
-  std::vector<float> sdf_, weight_;
-  std::vector<std::uint8_t> state_;  ///< Cell codes, and 3 for observed sdf < -one voxel
+  std::vector<float, HugePageAllocator<float>> sdf_, weight_;
+  std::vector<std::uint8_t, HugePageAllocator<std::uint8_t>> state_;  ///< Cell codes, and 3 for observed sdf < -one voxel
   std::vector<int> span_lo_, span_hi_;  ///< per row (y, z): voxels the last frame updated
   int bn_[3] = {0, 0, 0};
   std::vector<std::uint8_t> brick_;
+  int sn_[3] = {0, 0, 0};
+  std::vector<std::uint8_t> sub_;  ///< the same summary per kSub^3 block
   std::vector<std::uint8_t> brick_class_;  ///< per brick, for the frame being integrated
   std::vector<float> tile_min_, tile_max_;  ///< depth bounds per 8x8 pixel tile of that frame
 };
