@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -197,17 +198,32 @@ void TsdfVolume::summarise_bricks() {
           }
         if (!touched) continue;
         unsigned sub[8] = {0, 0, 0, 0, 0, 0, 0, 0};  // the brick's 2 x 2 x 2 blocks
-        for (int z = z0; z < z1; ++z)
-          for (int y = y0; y < y1; ++y) {
-            const std::uint8_t* st = state_.data() + lat_.index(0, y, z);
-            unsigned* row = sub + ((z - z0) / kSub) * 4 + ((y - y0) / kSub) * 2;
-            const int xm = std::min(x1, x0 + kSub);
-            unsigned lo = 0, hi = 0;
-            for (int x = x0; x < xm; ++x) lo |= 1u << st[x];
-            for (int x = xm; x < x1; ++x) hi |= 1u << st[x];
-            row[0] |= lo;
-            row[1] |= hi;
-          }
+        if (x1 - x0 == kBrick) {
+          // Four state codes (0..3, two bits each) per 32-bit word: which codes occur is
+          // a few bit operations per word instead of one shift per voxel.
+          std::uint32_t m[8][4] = {};
+          for (int z = z0; z < z1; ++z)
+            for (int y = y0; y < y1; ++y) {
+              const std::uint8_t* st = state_.data() + lat_.index(x0, y, z);
+              std::uint32_t w[2];
+              std::memcpy(w, st, 8);
+              const int q0 = ((z - z0) / kSub) * 4 + ((y - y0) / kSub) * 2;
+              for (int h = 0; h < 2; ++h) {
+                const std::uint32_t v = w[h], v1 = v >> 1;
+                std::uint32_t* mq = m[q0 + h];
+                mq[0] |= ~v & ~v1, mq[1] |= v & ~v1, mq[2] |= ~v & v1, mq[3] |= v & v1;
+              }
+            }
+          for (int q = 0; q < 8; ++q)
+            for (int c = 0; c < 4; ++c) sub[q] |= (m[q][c] & 0x01010101u) ? 1u << c : 0u;
+        } else {
+          for (int z = z0; z < z1; ++z)
+            for (int y = y0; y < y1; ++y) {
+              const std::uint8_t* st = state_.data() + lat_.index(0, y, z);
+              unsigned* row = sub + ((z - z0) / kSub) * 4 + ((y - y0) / kSub) * 2;
+              for (int x = x0; x < x1; ++x) row[(x - x0) / kSub] |= 1u << st[x];
+            }
+        }
         unsigned bits = 0;
         for (int q = 0; q < 8; ++q) {
           const int sx = 2 * bxi + (q & 1), sy = 2 * by + ((q >> 1) & 1), sz = 2 * bz + (q >> 2);

@@ -5,8 +5,6 @@
 // skip uniform space.
 #pragma once
 
-#include "huge_pages.hpp"
-
 #include <bcse/roles/mapping.hpp>
 
 #include <array>
@@ -77,8 +75,8 @@ class TsdfVolume {
 
   VoxelLattice lat_;
   float trunc_, max_weight_, band_;
-  std::vector<float, HugePageAllocator<float>> sdf_, weight_;
-  std::vector<std::uint8_t, HugePageAllocator<std::uint8_t>> state_;  ///< Cell codes, and 3 for observed sdf < -one voxel
+  std::vector<float> sdf_, weight_;
+  std::vector<std::uint8_t> state_;  ///< Cell codes, and 3 for observed sdf < -one voxel
   std::vector<int> span_lo_, span_hi_;  ///< per row (y, z): voxels the last frame updated
   int bn_[3] = {0, 0, 0};
   std::vector<std::uint8_t> brick_;
