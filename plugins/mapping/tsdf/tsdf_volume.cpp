@@ -448,21 +448,24 @@ DepthImage TsdfVolume::render_depth(const CameraIntrinsics& k, const Pose& T) co
   // Starting this far before the nearest surface brick keeps the march exact: the
   // first voxels it visits cannot hit, so they set its memory as a march from 0 would.
   const double margin = 3 * std::sqrt(3.0) * lat_.voxel;
-  tbb::parallel_for(tbb::blocked_range<int>(0, k.height, 4), [&](const tbb::blocked_range<int>& r) {
-    for (int v = r.begin(); v != r.end(); ++v) {
-      const TileRange* row = tiles.data() + static_cast<std::size_t>(v / kTile) * tiles_x;
-      for (int u = 0; u < k.width; ++u) {
-        const TileRange& tr = row[u / kTile];
+  // Tile by tile: neighbouring rays read the same voxels while they are still in cache.
+  tbb::parallel_for(tbb::blocked_range<int>(0, tiles_y), [&](const tbb::blocked_range<int>& r) {
+    for (int ty = r.begin(); ty != r.end(); ++ty)
+      for (int tx = 0; tx < tiles_x; ++tx) {
+        const TileRange& tr = tiles[static_cast<std::size_t>(ty) * tiles_x + tx];
         if (!(tr.t_min <= tr.t_max)) continue;  // no surface brick projects here
-        Vec3 dc((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
-        dc.normalize();
-        const double t0 = std::max(0.0, double(tr.t_min) - margin);
-        const double t1 = std::min(k.max_depth / dc.z(), double(tr.t_max) + margin);
-        if (!(t0 < t1)) continue;
-        const auto t = march(o, R * dc, t0, t1);
-        if (t) out.at(u, v) = static_cast<float>(*t * dc.z());
+        const int v1 = std::min(k.height, (ty + 1) * kTile), u1 = std::min(k.width, (tx + 1) * kTile);
+        for (int v = ty * kTile; v < v1; ++v)
+          for (int u = tx * kTile; u < u1; ++u) {
+            Vec3 dc((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
+            dc.normalize();
+            const double t0 = std::max(0.0, double(tr.t_min) - margin);
+            const double t1 = std::min(k.max_depth / dc.z(), double(tr.t_max) + margin);
+            if (!(t0 < t1)) continue;
+            const auto t = march(o, R * dc, t0, t1);
+            if (t) out.at(u, v) = static_cast<float>(*t * dc.z());
+          }
       }
-    }
   });
   return out;
 }
