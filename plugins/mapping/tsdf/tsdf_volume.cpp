@@ -189,8 +189,9 @@ void TsdfVolume::summarise_bricks() {
       const int y0 = by * kBrick, y1 = std::min(lat_.ny, y0 + kBrick), z0 = bz * kBrick, z1 = std::min(lat_.nz, z0 + kBrick);
       for (int bxi = 0; bxi < nbx; ++bxi) {
         const int x0 = bxi * kBrick, x1 = std::min(lat_.nx, x0 + kBrick);
-        // Only bricks the last frame touched can have changed.
-        bool touched = brick_class_[(static_cast<std::size_t>(bz) * nby + by) * nbx + bxi] != kBrickSkip;
+        // Only bricks the last frame updated can have changed: not skipped, and within a row's span.
+        if (brick_class_[(static_cast<std::size_t>(bz) * nby + by) * nbx + bxi] == kBrickSkip) continue;
+        bool touched = false;
         for (int z = z0; z < z1 && !touched; ++z)
           for (int y = y0; y < y1 && !touched; ++y) {
             const std::size_t row = static_cast<std::size_t>(z) * lat_.ny + y;
