@@ -298,21 +298,27 @@ std::optional<double> TsdfVolume::march(const Vec3& o, const Vec3& dir, double t
   // only when a voxel is next visited (most skips are followed by more skips).
   bool pending = false;
   double skip_t0 = 0, skip_t1 = 0;
+  const Vec3 inv = dir.cwiseInverse();
+  const double is = 1.0 / s;
   auto resolve = [&] {
     pending = false;
-    const Vec3 g = (o + dir * std::max(skip_t0, skip_t1 - 1e-6 * s) - lat_.origin) * (1.0 / s);
+    const Vec3 g = (o + dir * std::max(skip_t0, skip_t1 - 1e-6 * s) - lat_.origin) * is;
     const int x = std::clamp(int(std::floor(g.x())), 0, n[0] - 1), y = std::clamp(int(std::floor(g.y())), 0, n[1] - 1),
               z = std::clamp(int(std::floor(g.z())), 0, n[2] - 1);
     const auto j = static_cast<std::size_t>(lat_.index(x, y, z));
     prev_seen = weight_[j] > 0;
     prev_sdf = prev_seen ? sdf_[j] : 0.0f;
+    // Midpoint of that voxel's segment of the ray, as a walk through it would have it.
     const Vec3 lo = lat_.origin + s * Vec3(x, y, z);
     double ta = t_begin, tb = t_end;
-    prev_t = clip_to_box(o, dir, lo, lo + Vec3::Constant(s), ta, tb) ? 0.5 * (ta + tb)
-                                                                     : std::max(skip_t0, skip_t1 - 0.5 * s);
+    for (int a = 0; a < 3; ++a) {
+      if (dir[a] == 0.0) continue;
+      double ea = (lo[a] - o[a]) * inv[a], eb = (lo[a] + s - o[a]) * inv[a];
+      if (ea > eb) std::swap(ea, eb);
+      ta = std::max(ta, ea), tb = std::min(tb, eb);
+    }
+    prev_t = ta <= tb ? 0.5 * (ta + tb) : std::max(skip_t0, skip_t1 - 0.5 * s);
   };
-  const Vec3 inv = dir.cwiseInverse();
-  const double is = 1.0 / s;
   // sdf_at without its divisions and optionals: trilinear where all 8 neighbours are observed.
   auto field = [&](const Vec3& p, double fallback) {
     const Vec3 g = (p - lat_.origin) * is - Vec3::Constant(0.5);
