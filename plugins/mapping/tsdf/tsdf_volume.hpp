@@ -1,13 +1,15 @@
 // A dense truncated signed distance volume with weights over an axis-aligned
 // box in the base frame. Structure of arrays (sdf, weight, cell state in three
 // flat arrays, x fastest) so integration runs down contiguous rows with SIMD;
-// 8^3 bricks summarise which states they hold so casts skip uniform space.
+// 8^3 bricks (and their 4^3 blocks) summarise which states they hold so casts
+// skip uniform space.
 #pragma once
 
 #include <bcse/roles/mapping.hpp>
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace bcse::mapping {
@@ -15,6 +17,7 @@ namespace bcse::mapping {
 class TsdfVolume {
  public:
   static constexpr int kBrick = 8;  ///< brick edge in voxels
+  static constexpr int kSub = 4;    ///< edge of the blocks a brick splits into, in voxels
 
   /// `truncation` must exceed the voxel edge (else nothing can be free).
   TsdfVolume(const VoxelLattice& lattice, double truncation, double max_weight);
@@ -52,7 +55,20 @@ class TsdfVolume {
 
  private:
   enum BrickBits : std::uint8_t { kHasUnknown = 1, kHasFree = 2, kHasOccupied = 4, kHasNegative = 8 };
+  static constexpr int kTile = 8;  ///< render_depth bounds its rays per kTile x kTile pixels
+  struct TileRange {
+    float t_min = std::numeric_limits<float>::infinity(), t_max = -std::numeric_limits<float>::infinity();
+  };
+  /// Per image tile, the distances along its rays between which surface bricks lie.
+  std::vector<TileRange> surface_ranges(const CameraIntrinsics& k, const Pose& T, int tiles_x, int tiles_y) const;
+  /// surface_distance over t in [t_begin, t_end].
+  std::optional<double> march(const Vec3& o, const Vec3& dir, double t_begin, double t_end) const;
   void summarise_bricks();
+  /// Sorts the bricks for one frame: skipped (every voxel behind the surface by more
+  /// than the truncation, or without depth), free space (every voxel in front by
+  /// more), or mixed (the full per-voxel update).
+  void classify_bricks(const std::vector<float>& depth, const CameraIntrinsics& k, const Pose& T_cb, double zmin);
+  enum BrickClass : std::uint8_t { kBrickSkip = 0, kBrickFree = 1, kBrickMixed = 2 };
   std::int64_t brick_of(int x, int y, int z) const {
     return (static_cast<std::int64_t>(z / kBrick) * bn_[1] + y / kBrick) * bn_[0] + x / kBrick;
   }
@@ -64,6 +80,10 @@ class TsdfVolume {
   std::vector<int> span_lo_, span_hi_;  ///< per row (y, z): voxels the last frame updated
   int bn_[3] = {0, 0, 0};
   std::vector<std::uint8_t> brick_;
+  int sn_[3] = {0, 0, 0};
+  std::vector<std::uint8_t> sub_;  ///< the same summary per kSub^3 block
+  std::vector<std::uint8_t> brick_class_;  ///< per brick, for the frame being integrated
+  std::vector<float> tile_min_, tile_max_;  ///< depth bounds per 8x8 pixel tile of that frame
 };
 
 }  // namespace bcse::mapping
