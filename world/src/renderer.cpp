@@ -33,8 +33,27 @@ struct RBody {
   Eigen::Matrix3f R = Eigen::Matrix3f::Identity();  // linear part
   Eigen::Matrix3f N = Eigen::Matrix3f::Identity();  // normal matrix (inverse transpose)
   Eigen::Affine3f Tf = Eigen::Affine3f::Identity();
+  Eigen::AlignedBox3d local_bounds;  // of every vertex; empty for a body without triangles
   bool visible = true;
 };
+
+// The previous render's ideal pixels (before the sensor model) and what they were rendered from.
+struct PixelCache {
+  bool valid = false;
+  Eigen::Matrix4d camera = Eigen::Matrix4d::Zero();
+  CameraIntrinsics K;
+  bool color = false, shadows = false, surface = false;
+  std::vector<Eigen::Matrix4f> poses;  // per render body
+  std::vector<bool> visible;
+  ColorImage rgb;
+  DepthImage depth;
+  MaskImage instance, part;
+  IdealSurface surf;
+};
+
+bool same_intrinsics(const CameraIntrinsics& a, const CameraIntrinsics& b) {
+  return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy && a.cx == b.cx && a.cy == b.cy;
+}
 
 }  // namespace
 
@@ -46,6 +65,8 @@ struct Renderer::Impl {
   std::size_t hand_first = 0;  // palm, forearm, upper arm
   bool dirty = true;
   std::size_t triangles = 0;
+  PixelCache cache;
+  double traced_fraction = 1;
 
   ~Impl() {
     for (auto& b : bodies) {
@@ -89,6 +110,8 @@ struct Renderer::Impl {
       rtcAttachGeometryByID(b.scene, geom, static_cast<unsigned>(i));
       rtcReleaseGeometry(geom);
       triangles += g.t.size();
+      if (!g.t.empty())
+        for (const auto& v : g.v) b.local_bounds.extend(v.cast<double>());
       b.parts.push_back(std::move(g));
     }
     rtcCommitScene(b.scene);
@@ -98,12 +121,13 @@ struct Renderer::Impl {
     const unsigned id = static_cast<unsigned>(bodies.size());
     rtcAttachGeometryByID(top, b.instance, id);
     bodies.push_back(std::move(b));
-    set_transform(id, Eigen::Affine3d::Identity());
+    set_transform(id, Eigen::Affine3d::Identity(), true);
     return id;
   }
 
-  void set_transform(std::size_t i, const Eigen::Affine3d& T) {
+  void set_transform(std::size_t i, const Eigen::Affine3d& T, bool force = false) {
     RBody& b = bodies.at(i);
+    if (!force && T.matrix() == b.T.matrix()) return;  // unchanged: no rebuild of the top-level BVH
     b.T = T;
     b.Tf = T.cast<float>();
     b.R = b.Tf.linear();
@@ -204,6 +228,47 @@ void Renderer::set_hand(const Pose& T_base_hand, const Vec3& shoulder, double /*
   show_hand(true);
 }
 
+double Renderer::last_traced_fraction() const { return impl_->traced_fraction; }
+
+namespace {
+
+// Marks the 4x4 tiles whose pixel rays may meet the convex hull of `pts` (world frame), with two
+// pixels to spare for the rays' float rounding; a hull reaching behind the camera marks them all.
+void mark_hull(const std::vector<Vec3>& pts, const Eigen::Matrix3d& Rct, const Vec3& org, const CameraIntrinsics& K,
+               std::vector<std::uint8_t>& tiles) {
+  const int W = K.width, H = K.height, TX = (W + 3) / 4;
+  double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
+  for (const Vec3& p : pts) {
+    const Vec3 c = Rct * (p - org);
+    if (c.z() < 1e-3) {
+      std::fill(tiles.begin(), tiles.end(), std::uint8_t{1});
+      return;
+    }
+    const double u = K.fx * c.x() / c.z() + K.cx, v = K.fy * c.y() / c.z() + K.cy;
+    u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+  }
+  const int x0 = static_cast<int>(std::max(0.0, std::floor(u0) - 2)), x1 = static_cast<int>(std::min(W - 1.0, std::ceil(u1) + 2));
+  const int y0 = static_cast<int>(std::max(0.0, std::floor(v0) - 2)), y1 = static_cast<int>(std::min(H - 1.0, std::ceil(v1) + 2));
+  for (int ty = y0 / 4; ty <= y1 / 4 && x0 <= x1; ++ty)
+    for (int tx = x0 / 4; tx <= x1 / 4; ++tx) tiles[static_cast<std::size_t>(ty) * TX + tx] = 1;
+}
+
+Eigen::AlignedBox3d world_box(const RBody& b, const Eigen::Matrix4f& T) {
+  Eigen::AlignedBox3d out;
+  if (b.local_bounds.isEmpty()) return out;
+  const Eigen::Matrix4d Td = T.cast<double>();
+  for (int i = 0; i < 8; ++i) {
+    const Vec3 c = b.local_bounds.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i));
+    out.extend((Td.topLeftCorner<3, 3>() * c + Td.topRightCorner<3, 1>()).eval());
+  }
+  // A millimetre around it: Embree's robust test accepts hits a hair outside a triangle.
+  out.min().array() -= 1e-3;
+  out.max().array() += 1e-3;
+  return out;
+}
+
+}  // namespace
+
 RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics& K, const RenderOptions& o) {
   Impl& im = *impl_;
   if (im.dirty) {
@@ -211,11 +276,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
     im.dirty = false;
   }
   const int W = K.width, H = K.height;
-  RenderResult out;
-  out.color = ColorImage(W, H, 3);
-  out.depth = DepthImage(W, H, 1, 0.f);
-  out.instance = MaskImage(W, H, 1, 0);
-  out.part = MaskImage(W, H, 1, 0);
+  const int TX = (W + 3) / 4, TY = (H + 3) / 4;
   const Eigen::Matrix3f Rc = T_base_camera.linear().cast<float>();
   const Eigen::Vector3f org = T_base_camera.translation().cast<float>();
   const Light* sun = nullptr;
@@ -226,15 +287,81 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
     }
   RTCScene top = im.top;
   const bool sensor = !o.ideal && (o.depth_noise || o.depth_holes || o.sensor.depth_unit > 0);
-  IdealSurface surf;
-  if (sensor && o.depth_holes) {
-    surf.cos_view.assign(static_cast<std::size_t>(W) * H, 0.f);
-    surf.albedo.assign(static_cast<std::size_t>(W) * H, 1.f);
-  }
+  const bool need_surface = sensor && o.depth_holes;
 
-  tbb::parallel_for(tbb::blocked_range<int>(0, (H + 3) / 4), [&](const tbb::blocked_range<int>& rows) {
+  // Which tiles to trace: all of them, or (same camera and shading as the cached render) those a
+  // changed body can reach with a primary ray, at its old or new pose, or with a shadow ray (its
+  // bounds swept along the sun's direction down to the lowest receiver).
+  PixelCache& pc = im.cache;
+  const bool reuse = o.incremental && pc.valid && pc.camera == T_base_camera.matrix() && same_intrinsics(pc.K, K) &&
+                     pc.color == o.color && pc.shadows == o.shadows && pc.surface == need_surface &&
+                     pc.poses.size() == im.bodies.size();
+  std::vector<std::uint8_t> tiles(static_cast<std::size_t>(TX) * TY, reuse ? 0 : 1);
+  if (reuse) {
+    const Eigen::Matrix3d Rct = T_base_camera.linear().transpose();
+    const Vec3 corg = T_base_camera.translation();
+    const bool shade_shadows = o.color && o.shadows && sun;
+    double floor_z = 1e300;  // lowest point any shadow can fall on
+    for (const RBody& b : im.bodies)
+      if (b.visible) {
+        const auto box = world_box(b, b.Tf.matrix());
+        if (!box.isEmpty()) floor_z = std::min(floor_z, box.min().z());
+      }
+    std::vector<Vec3> pts;
+    auto mark = [&](const RBody& b, const Eigen::Matrix4f& T) {
+      const auto box = world_box(b, T);
+      if (box.isEmpty()) return;
+      pts.clear();
+      for (int i = 0; i < 8; ++i) pts.push_back(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)));
+      mark_hull(pts, Rct, corg, K, tiles);
+      if (!shade_shadows) return;
+      const Vec3 d = sun->direction;  // unit, the way the light travels
+      double t = 10.0;                // the shadow rays' reach
+      if (d.z() < -1e-6) t = std::min(t, std::max(0.0, (box.max().z() - floor_z) / -d.z()) + 1e-3);
+      for (int i = 0; i < 8; ++i) pts.push_back(pts[static_cast<std::size_t>(i)] + t * d);
+      mark_hull(pts, Rct, corg, K, tiles);
+    };
+    for (std::size_t i = 0; i < im.bodies.size(); ++i) {
+      const RBody& b = im.bodies[i];
+      const bool was = pc.visible[i], is = b.visible;
+      if (was == is && (!is || pc.poses[i] == b.Tf.matrix())) continue;
+      if (was) mark(b, pc.poses[i]);
+      if (is) mark(b, b.Tf.matrix());
+    }
+  } else {
+    pc.valid = true;
+    pc.camera = T_base_camera.matrix();
+    pc.K = K;
+    pc.color = o.color;
+    pc.shadows = o.shadows;
+    pc.surface = need_surface;
+    pc.rgb = ColorImage(W, H, 3);
+    pc.depth = DepthImage(W, H, 1, 0.f);
+    pc.instance = MaskImage(W, H, 1, 0);
+    pc.part = MaskImage(W, H, 1, 0);
+    pc.surf = IdealSurface{};
+    if (need_surface) {
+      pc.surf.cos_view.assign(static_cast<std::size_t>(W) * H, 0.f);
+      pc.surf.albedo.assign(static_cast<std::size_t>(W) * H, 1.f);
+    }
+  }
+  pc.poses.resize(im.bodies.size());
+  pc.visible.resize(im.bodies.size());
+  for (std::size_t i = 0; i < im.bodies.size(); ++i) pc.poses[i] = im.bodies[i].Tf.matrix(), pc.visible[i] = im.bodies[i].visible;
+  std::size_t traced = 0;
+  for (auto t : tiles) traced += t;
+  im.traced_fraction = tiles.empty() ? 1.0 : static_cast<double>(traced) / static_cast<double>(tiles.size());
+  RenderResult out;
+  out.color = std::move(pc.rgb);
+  out.depth = std::move(pc.depth);
+  out.instance = std::move(pc.instance);
+  out.part = std::move(pc.part);
+  IdealSurface& surf = pc.surf;
+
+  tbb::parallel_for(tbb::blocked_range<int>(0, TY), [&](const tbb::blocked_range<int>& rows) {
     for (int ty = rows.begin(); ty != rows.end(); ++ty) {
-      for (int tx = 0; tx < (W + 3) / 4; ++tx) {
+      for (int tx = 0; tx < TX; ++tx) {
+        if (!tiles[static_cast<std::size_t>(ty) * TX + tx]) continue;
         alignas(64) RTCRayHit16 rh;
         alignas(64) int valid[16];
         for (int k = 0; k < 16; ++k) {
@@ -309,6 +436,15 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
           const int x = tx * 4 + (k & 3), y = ty * 4 + (k >> 2);
           std::uint8_t* px = &out.color.at(x, y, 0);
           if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
+            // Nothing hit: the cached pixel may have held a body.
+            out.instance.at(x, y) = 0;
+            out.part.at(x, y) = 0;
+            out.depth.at(x, y) = 0.f;
+            if (!surf.albedo.empty()) {
+              const std::size_t i = static_cast<std::size_t>(y) * W + x;
+              surf.cos_view[i] = 0.f;
+              surf.albedo[i] = 1.f;
+            }
             if (!o.color) continue;
             const float s = static_cast<float>(y) / H;  // dim backdrop, darker towards the floor
             px[0] = static_cast<std::uint8_t>(70 - 30 * s);
@@ -356,6 +492,11 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
       }
     }
   });
+  // The traced pixels are the cache for the next render; the sensor model works on copies.
+  pc.rgb = out.color;
+  pc.depth = out.depth;
+  pc.instance = out.instance;
+  pc.part = out.part;
   if (sensor) {
     apply_sensor_model(o.sensor, {o.depth_noise, o.depth_holes, o.seed, o.frame_index}, K, surf, out.depth,
                        o.color ? &out.color : nullptr);

@@ -6,6 +6,7 @@ set(BCSE_WORLD_TEST_DEFS
 add_executable(world_tests
   test_scene_loader.cpp
   test_render_analytic.cpp
+  test_render_incremental.cpp
   test_depth_model.cpp
   test_sensor_shared.cpp
   test_physics.cpp

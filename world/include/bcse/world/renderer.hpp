@@ -23,6 +23,11 @@ struct RenderOptions {
   SensorModel sensor;       ///< the model's parameters (quantisation applies unless ideal)
   std::uint64_t seed = 0;         ///< noise seed
   std::uint64_t frame_index = 0;  ///< mixed into the noise, so frames differ but replay identically
+  /// Reuse the previous render's ideal pixels (before the sensor model) that no moved, shown or
+  /// hidden body can have changed: same camera, intrinsics and shading options, only the pixels
+  /// whose ray or shadow ray may meet a changed body's old or new bounds are traced again. The
+  /// result equals a full render byte for byte; false traces every pixel.
+  bool incremental = true;
 };
 
 struct RenderResult {
@@ -60,6 +65,8 @@ class Renderer {
   RenderResult render(const Pose& T_base_camera, const CameraIntrinsics& K, const RenderOptions& options = {});
   /// Triangles in the current scene (for benchmarks).
   std::size_t triangle_count() const;
+  /// Share of the pixels the last render traced (1 for a full render; for tests and benchmarks).
+  double last_traced_fraction() const;
 
  private:
   struct Impl;
