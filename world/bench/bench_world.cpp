@@ -34,6 +34,8 @@ void BM_RenderRgbdMasks(benchmark::State& state) {
   Renderer r(s);
   RenderOptions o;
   o.shadows = state.range(0) != 0;
+  // 0, 1: every pixel traced; 2: a still scene rendered incrementally, i.e. the sensor model alone.
+  o.incremental = state.range(0) == 2;
   std::uint64_t f = 0;
   const std::clock_t c0 = std::clock();
   for (auto _ : state) {
@@ -48,9 +50,9 @@ void BM_RenderRgbdMasks(benchmark::State& state) {
   state.counters["cpu_ms_per_frame"] = cpu_ms;
   state.counters["fps_2_idle_cores"] = 2000.0 / cpu_ms;
   state.counters["triangles"] = static_cast<double>(r.triangle_count());
-  state.SetLabel(o.shadows ? "with shadow rays" : "no shadows");
+  state.SetLabel(o.incremental ? "still scene, incremental: sensor model only" : o.shadows ? "with shadow rays" : "no shadows");
 }
-BENCHMARK(BM_RenderRgbdMasks)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderRgbdMasks)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_History96Frames(benchmark::State& state) {
   const Scene s = load_scene(BCSE_SCENES_DIR "/default.yaml");

@@ -232,39 +232,74 @@ double Renderer::last_traced_fraction() const { return impl_->traced_fraction; }
 
 namespace {
 
-// Marks the 4x4 tiles whose pixel rays may meet the convex hull of `pts` (world frame), with two
-// pixels to spare for the rays' float rounding; a hull reaching behind the camera marks them all.
+// Marks the 4x4 tiles whose pixel rays may meet the convex hull of `pts` (world frame): the hull's
+// image is the 2-D hull of the projected points; each tile row takes that polygon's x-extent in its
+// band, with two pixels to spare for the rays' float rounding. A hull reaching behind the camera
+// marks every tile.
 void mark_hull(const std::vector<Vec3>& pts, const Eigen::Matrix3d& Rct, const Vec3& org, const CameraIntrinsics& K,
                std::vector<std::uint8_t>& tiles) {
   const int W = K.width, H = K.height, TX = (W + 3) / 4;
-  double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
+  std::vector<Eigen::Vector2d> q;
+  q.reserve(pts.size());
   for (const Vec3& p : pts) {
     const Vec3 c = Rct * (p - org);
     if (c.z() < 1e-3) {
       std::fill(tiles.begin(), tiles.end(), std::uint8_t{1});
       return;
     }
-    const double u = K.fx * c.x() / c.z() + K.cx, v = K.fy * c.y() / c.z() + K.cy;
-    u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+    q.emplace_back(K.fx * c.x() / c.z() + K.cx, K.fy * c.y() / c.z() + K.cy);
   }
-  const int x0 = static_cast<int>(std::max(0.0, std::floor(u0) - 2)), x1 = static_cast<int>(std::min(W - 1.0, std::ceil(u1) + 2));
-  const int y0 = static_cast<int>(std::max(0.0, std::floor(v0) - 2)), y1 = static_cast<int>(std::min(H - 1.0, std::ceil(v1) + 2));
-  for (int ty = y0 / 4; ty <= y1 / 4 && x0 <= x1; ++ty)
-    for (int tx = x0 / 4; tx <= x1 / 4; ++tx) tiles[static_cast<std::size_t>(ty) * TX + tx] = 1;
+  // Andrew's monotone chain.
+  std::sort(q.begin(), q.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  std::vector<Eigen::Vector2d> hull(2 * q.size() + 1);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], q[i]) <= 0) --k;
+    hull[k++] = q[i];
+  }
+  for (std::size_t i = q.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], q[i]) <= 0) --k;
+    hull[k++] = q[i];
+  }
+  hull.resize(k > 1 ? k - 1 : k);
+  double v0 = 1e300, v1 = -1e300;
+  for (const auto& p : hull) v0 = std::min(v0, p.y()), v1 = std::max(v1, p.y());
+  const int ty0 = std::max(0, static_cast<int>(std::floor((v0 - 2) / 4))), ty1 = std::min((H - 1) / 4, static_cast<int>(std::floor((v1 + 2) / 4)));
+  for (int ty = ty0; ty <= ty1; ++ty) {
+    const double y0 = 4.0 * ty - 2, y1 = 4.0 * ty + 5;  // the tile's pixel rows, widened
+    double u0 = 1e300, u1 = -1e300;
+    for (std::size_t i = 0; i < hull.size(); ++i) {
+      const Eigen::Vector2d& a = hull[i];
+      const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
+      if (a.y() >= y0 && a.y() <= y1) u0 = std::min(u0, a.x()), u1 = std::max(u1, a.x());
+      for (double y : {y0, y1})
+        if ((a.y() - y) * (b.y() - y) < 0) {
+          const double x = a.x() + (b.x() - a.x()) * (y - a.y()) / (b.y() - a.y());
+          u0 = std::min(u0, x), u1 = std::max(u1, x);
+        }
+    }
+    if (u0 > u1) continue;
+    const int x0 = static_cast<int>(std::max(0.0, std::floor(u0) - 2)), x1 = static_cast<int>(std::min(W - 1.0, std::ceil(u1) + 2));
+    for (int tx = x0 / 4; tx <= x1 / 4 && x0 <= x1; ++tx) tiles[static_cast<std::size_t>(ty) * TX + tx] = 1;
+  }
 }
 
-Eigen::AlignedBox3d world_box(const RBody& b, const Eigen::Matrix4f& T) {
-  Eigen::AlignedBox3d out;
-  if (b.local_bounds.isEmpty()) return out;
+// Corners of a body's oriented bounding box at pose T, a millimetre larger along its own axes
+// (Embree's robust test accepts hits a hair outside a triangle); none for a body without triangles.
+void box_corners(const RBody& b, const Eigen::Matrix4f& T, std::vector<Vec3>& out) {
+  if (b.local_bounds.isEmpty()) return;
   const Eigen::Matrix4d Td = T.cast<double>();
+  const Eigen::Matrix3d R = Td.topLeftCorner<3, 3>();
+  Vec3 axis[3];
+  for (int a = 0; a < 3; ++a) axis[a] = 1e-3 * R.col(a).normalized();
   for (int i = 0; i < 8; ++i) {
-    const Vec3 c = b.local_bounds.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i));
-    out.extend((Td.topLeftCorner<3, 3>() * c + Td.topRightCorner<3, 1>()).eval());
+    Vec3 p = R * b.local_bounds.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)) + Td.topRightCorner<3, 1>();
+    for (int a = 0; a < 3; ++a) p += (i >> a & 1) ? axis[a] : Vec3(-axis[a]);
+    out.push_back(p);
   }
-  // A millimetre around it: Embree's robust test accepts hits a hair outside a triangle.
-  out.min().array() -= 1e-3;
-  out.max().array() += 1e-3;
-  return out;
 }
 
 }  // namespace
@@ -301,23 +336,25 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
     const Eigen::Matrix3d Rct = T_base_camera.linear().transpose();
     const Vec3 corg = T_base_camera.translation();
     const bool shade_shadows = o.color && o.shadows && sun;
+    std::vector<Vec3> pts;
     double floor_z = 1e300;  // lowest point any shadow can fall on
     for (const RBody& b : im.bodies)
       if (b.visible) {
-        const auto box = world_box(b, b.Tf.matrix());
-        if (!box.isEmpty()) floor_z = std::min(floor_z, box.min().z());
+        pts.clear();
+        box_corners(b, b.Tf.matrix(), pts);
+        for (const Vec3& p : pts) floor_z = std::min(floor_z, p.z());
       }
-    std::vector<Vec3> pts;
     auto mark = [&](const RBody& b, const Eigen::Matrix4f& T) {
-      const auto box = world_box(b, T);
-      if (box.isEmpty()) return;
       pts.clear();
-      for (int i = 0; i < 8; ++i) pts.push_back(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)));
+      box_corners(b, T, pts);
+      if (pts.empty()) return;
       mark_hull(pts, Rct, corg, K, tiles);
       if (!shade_shadows) return;
       const Vec3 d = sun->direction;  // unit, the way the light travels
-      double t = 10.0;                // the shadow rays' reach
-      if (d.z() < -1e-6) t = std::min(t, std::max(0.0, (box.max().z() - floor_z) / -d.z()) + 1e-3);
+      double top = -1e300;
+      for (const Vec3& p : pts) top = std::max(top, p.z());
+      double t = 10.0;  // the shadow rays' reach
+      if (d.z() < -1e-6) t = std::min(t, std::max(0.0, (top - floor_z) / -d.z()) + 1e-3);
       for (int i = 0; i < 8; ++i) pts.push_back(pts[static_cast<std::size_t>(i)] + t * d);
       mark_hull(pts, Rct, corg, K, tiles);
     };

@@ -67,27 +67,54 @@ class Field {
       : cell_(static_cast<float>(std::max(1.0, cell))),
         nx_(static_cast<int>(W / cell_) + 2),
         ny_(static_cast<int>(H / cell_) + 2),
-        g_(static_cast<std::size_t>(nx_) * ny_) {
+        g_(static_cast<std::size_t>(nx_) * ny_),
+        col_(static_cast<std::size_t>(W)),
+        row_(static_cast<std::size_t>(H)) {
     const auto& gauss = gaussian_table();
     for (std::size_t i = 0; i < g_.size(); ++i) g_[i] = gauss[mix(key, frame, i) >> 48];
+    // Grid cell and smoothstep weight per column and per row, computed once instead of per pixel
+    // (the same float operations, so the same values).
+    auto s = [](float t) { return t * t * (3 - 2 * t); };
+    for (int x = 0; x < W; ++x) {
+      const float fx = x / cell_;
+      const int i = static_cast<int>(fx);
+      col_[static_cast<std::size_t>(x)] = {i, s(fx - i)};
+    }
+    for (int y = 0; y < H; ++y) {
+      const float fy = y / cell_;
+      const int j = static_cast<int>(fy);
+      row_[static_cast<std::size_t>(y)] = {j, s(fy - j)};
+    }
   }
   float at(int x, int y) const {
-    const float fx = x / cell_, fy = y / cell_;
-    const int i = static_cast<int>(fx), j = static_cast<int>(fy);
-    auto s = [](float t) { return t * t * (3 - 2 * t); };
-    const float sx = s(fx - i), sy = s(fy - j);
+    const Node& c = col_[static_cast<std::size_t>(x)];
+    const Node& r = row_[static_cast<std::size_t>(y)];
+    const float sx = c.w, sy = r.w;
     const float w00 = (1 - sx) * (1 - sy), w10 = sx * (1 - sy), w01 = (1 - sx) * sy, w11 = sx * sy;
-    const float* r0 = &g_[static_cast<std::size_t>(j) * nx_ + i];
+    const float* r0 = &g_[static_cast<std::size_t>(r.k) * nx_ + c.k];
     const float* r1 = r0 + nx_;
     const float v = w00 * r0[0] + w10 * r0[1] + w01 * r1[0] + w11 * r1[1];
     return v / std::sqrt(w00 * w00 + w10 * w10 + w01 * w01 + w11 * w11);
   }
 
  private:
+  struct Node {
+    int k;    // grid index
+    float w;  // smoothstep of the offset in the cell
+  };
   float cell_;
   int nx_, ny_;
   std::vector<float> g_;
+  std::vector<Node> col_, row_;
 };
+
+// std::round for 0 <= q < 2^52 without the libm call (no SSE4.1 rounding instruction at the
+// default -march): q - trunc(q) is exact there, so halves round up as std::round does.
+inline double round_positive(double q) {
+  if (!(q < 0x1.0p52)) return std::round(q);
+  const double r = static_cast<double>(static_cast<std::int64_t>(q));
+  return q - r >= 0.5 ? r + 1.0 : r;
+}
 
 }  // namespace
 
@@ -174,7 +201,7 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
           z = d > 0 ? fB / d : 0;
         }
         if (z < K.min_depth || z > K.max_depth) z = 0;
-        if (z > 0 && m.depth_unit > 0) z = std::round(z / m.depth_unit) * m.depth_unit;
+        if (z > 0 && m.depth_unit > 0) z = round_positive(z / m.depth_unit) * m.depth_unit;
         depth.data[i] = static_cast<float>(z);
       }
   });
