@@ -49,6 +49,14 @@ struct PixelCache {
   DepthImage depth;
   MaskImage instance, part;
   IdealSurface surf;
+  // With sun shadows: what a pixel's colour needs when only its shadow ray may have changed.
+  struct Shade {
+    float org[3];     // the shadow ray's origin
+    float lit, dark;  // the light sum with the sun seen and with it occluded
+    float albedo[3];
+  };
+  std::vector<Shade> shade;
+  std::vector<std::uint8_t> cast;  // 1: the pixel casts a shadow ray
 };
 
 bool same_intrinsics(const CameraIntrinsics& a, const CameraIntrinsics& b) {
@@ -237,14 +245,14 @@ namespace {
 // band, with two pixels to spare for the rays' float rounding. A hull reaching behind the camera
 // marks every tile.
 void mark_hull(const std::vector<Vec3>& pts, const Eigen::Matrix3d& Rct, const Vec3& org, const CameraIntrinsics& K,
-               std::vector<std::uint8_t>& tiles) {
+               std::uint8_t mark, std::vector<std::uint8_t>& tiles) {
   const int W = K.width, H = K.height, TX = (W + 3) / 4;
   std::vector<Eigen::Vector2d> q;
   q.reserve(pts.size());
   for (const Vec3& p : pts) {
     const Vec3 c = Rct * (p - org);
     if (c.z() < 1e-3) {
-      std::fill(tiles.begin(), tiles.end(), std::uint8_t{1});
+      for (auto& t : tiles) t = std::max(t, mark);
       return;
     }
     q.emplace_back(K.fx * c.x() / c.z() + K.cx, K.fy * c.y() / c.z() + K.cy);
@@ -283,7 +291,10 @@ void mark_hull(const std::vector<Vec3>& pts, const Eigen::Matrix3d& Rct, const V
     }
     if (u0 > u1) continue;
     const int x0 = static_cast<int>(std::max(0.0, std::floor(u0) - 2)), x1 = static_cast<int>(std::min(W - 1.0, std::ceil(u1) + 2));
-    for (int tx = x0 / 4; tx <= x1 / 4 && x0 <= x1; ++tx) tiles[static_cast<std::size_t>(ty) * TX + tx] = 1;
+    for (int tx = x0 / 4; tx <= x1 / 4 && x0 <= x1; ++tx) {
+      std::uint8_t& t = tiles[static_cast<std::size_t>(ty) * TX + tx];
+      t = std::max(t, mark);
+    }
   }
 }
 
@@ -331,11 +342,13 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
   const bool reuse = o.incremental && pc.valid && pc.camera == T_base_camera.matrix() && same_intrinsics(pc.K, K) &&
                      pc.color == o.color && pc.shadows == o.shadows && pc.surface == need_surface &&
                      pc.poses.size() == im.bodies.size();
-  std::vector<std::uint8_t> tiles(static_cast<std::size_t>(TX) * TY, reuse ? 0 : 1);
+  // Per tile: 0 keep, 1 cast the shadow rays again (the primary rays cannot meet a changed body),
+  // 2 trace.
+  const bool shade_shadows = o.color && o.shadows && sun;
+  std::vector<std::uint8_t> tiles(static_cast<std::size_t>(TX) * TY, reuse ? 0 : 2);
   if (reuse) {
     const Eigen::Matrix3d Rct = T_base_camera.linear().transpose();
     const Vec3 corg = T_base_camera.translation();
-    const bool shade_shadows = o.color && o.shadows && sun;
     std::vector<Vec3> pts;
     double floor_z = 1e300;  // lowest point any shadow can fall on
     for (const RBody& b : im.bodies)
@@ -348,7 +361,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
       pts.clear();
       box_corners(b, T, pts);
       if (pts.empty()) return;
-      mark_hull(pts, Rct, corg, K, tiles);
+      mark_hull(pts, Rct, corg, K, 2, tiles);
       if (!shade_shadows) return;
       const Vec3 d = sun->direction;  // unit, the way the light travels
       double top = -1e300;
@@ -356,7 +369,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
       double t = 10.0;  // the shadow rays' reach
       if (d.z() < -1e-6) t = std::min(t, std::max(0.0, (top - floor_z) / -d.z()) + 1e-3);
       for (int i = 0; i < 8; ++i) pts.push_back(pts[static_cast<std::size_t>(i)] + t * d);
-      mark_hull(pts, Rct, corg, K, tiles);
+      mark_hull(pts, Rct, corg, K, 1, tiles);
     };
     for (std::size_t i = 0; i < im.bodies.size(); ++i) {
       const RBody& b = im.bodies[i];
@@ -381,12 +394,14 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
       pc.surf.cos_view.assign(static_cast<std::size_t>(W) * H, 0.f);
       pc.surf.albedo.assign(static_cast<std::size_t>(W) * H, 1.f);
     }
+    pc.shade.assign(shade_shadows ? static_cast<std::size_t>(W) * H : 0, PixelCache::Shade{});
+    pc.cast.assign(shade_shadows ? static_cast<std::size_t>(W) * H : 0, 0);
   }
   pc.poses.resize(im.bodies.size());
   pc.visible.resize(im.bodies.size());
   for (std::size_t i = 0; i < im.bodies.size(); ++i) pc.poses[i] = im.bodies[i].Tf.matrix(), pc.visible[i] = im.bodies[i].visible;
   std::size_t traced = 0;
-  for (auto t : tiles) traced += t;
+  for (auto t : tiles) traced += t == 2;
   im.traced_fraction = tiles.empty() ? 1.0 : static_cast<double>(traced) / static_cast<double>(tiles.size());
   RenderResult out;
   out.color = std::move(pc.rgb);
@@ -398,7 +413,50 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
   tbb::parallel_for(tbb::blocked_range<int>(0, TY), [&](const tbb::blocked_range<int>& rows) {
     for (int ty = rows.begin(); ty != rows.end(); ++ty) {
       for (int tx = 0; tx < TX; ++tx) {
-        if (!tiles[static_cast<std::size_t>(ty) * TX + tx]) continue;
+        const std::uint8_t todo = tiles[static_cast<std::size_t>(ty) * TX + tx];
+        if (!todo) continue;
+        if (todo == 1) {
+          // Only the shadow rays: the same packet as when the tile was traced, the colour from
+          // the kept albedo and light sums.
+          alignas(64) RTCRay16 sh;
+          alignas(64) int sv[16];
+          int any = 0;
+          for (int k = 0; k < 16; ++k) {
+            const int x = tx * 4 + (k & 3), y = ty * 4 + (k >> 2);
+            sv[k] = 0;
+            if (x >= W || y >= H) continue;
+            const std::size_t i = static_cast<std::size_t>(y) * W + x;
+            if (!pc.cast[i]) continue;
+            const PixelCache::Shade& sd = pc.shade[i];
+            sh.org_x[k] = sd.org[0];
+            sh.org_y[k] = sd.org[1];
+            sh.org_z[k] = sd.org[2];
+            sh.dir_x[k] = static_cast<float>(-sun->direction.x());
+            sh.dir_y[k] = static_cast<float>(-sun->direction.y());
+            sh.dir_z[k] = static_cast<float>(-sun->direction.z());
+            sh.tnear[k] = 1e-4f;
+            sh.tfar[k] = 10.f;
+            sh.time[k] = 0.f;
+            sh.mask[k] = 0xFFFFFFFFu;
+            sh.id[k] = static_cast<unsigned>(k);
+            sh.flags[k] = 0;
+            sv[k] = -1;
+            any = 1;
+          }
+          if (!any) continue;
+          RTCIntersectContext sctx;
+          rtcInitIntersectContext(&sctx);
+          rtcOccluded16(sv, top, &sctx, &sh);
+          for (int k = 0; k < 16; ++k) {
+            if (!sv[k]) continue;
+            const int x = tx * 4 + (k & 3), y = ty * 4 + (k >> 2);
+            const PixelCache::Shade& sd = pc.shade[static_cast<std::size_t>(y) * W + x];
+            const float light = sh.tfar[k] < 0 ? sd.dark : sd.lit;
+            std::uint8_t* px = &out.color.at(x, y, 0);
+            for (int c = 0; c < 3; ++c) px[c] = static_cast<std::uint8_t>(std::clamp(255.f * sd.albedo[c] * light, 0.f, 255.f));
+          }
+          continue;
+        }
         alignas(64) RTCRayHit16 rh;
         alignas(64) int valid[16];
         for (int k = 0; k < 16; ++k) {
@@ -477,6 +535,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
             out.instance.at(x, y) = 0;
             out.part.at(x, y) = 0;
             out.depth.at(x, y) = 0.f;
+            if (!pc.cast.empty()) pc.cast[static_cast<std::size_t>(y) * W + x] = 0;
             if (!surf.albedo.empty()) {
               const std::size_t i = static_cast<std::size_t>(y) * W + x;
               surf.cos_view[i] = 0.f;
@@ -497,25 +556,40 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
           const Eigen::Vector3f d(rh.ray.dir_x[k], rh.ray.dir_y[k], rh.ray.dir_z[k]);
           const Eigen::Vector3f pw = org + rh.ray.tfar[k] * d;
           const Eigen::Vector3f& n = nrm[k];
-          float light = 0;
+          // The light sum with the sun seen and with it occluded, in the same order of terms.
+          float lit = 0, dark = 0;
           if (o.color)
           for (const auto& l : im.lights) {
             if (l.type == Light::Type::Ambient) {
-              light += static_cast<float>(l.intensity);
+              lit += static_cast<float>(l.intensity);
+              dark += static_cast<float>(l.intensity);
             } else if (l.type == Light::Type::Directional) {
-              float c = std::max(0.f, n.dot(-l.direction.cast<float>()));
-              if (&l == sun && svalid[k] && sh.tfar[k] < 0) c = 0;  // occluded: tfar set to -inf
-              light += static_cast<float>(l.intensity) * c;
+              const float c = std::max(0.f, n.dot(-l.direction.cast<float>()));
+              lit += static_cast<float>(l.intensity) * c;
+              dark += static_cast<float>(l.intensity) * (&l == sun && svalid[k] ? 0.f : c);
             } else {
               const Eigen::Vector3f to = l.position.cast<float>() - pw;
               const float dist = to.norm();
-              light += static_cast<float>(l.intensity) * std::max(0.f, n.dot(to / dist)) / std::max(0.25f, dist * dist);
+              const float e = static_cast<float>(l.intensity) * std::max(0.f, n.dot(to / dist)) / std::max(0.25f, dist * dist);
+              lit += e;
+              dark += e;
             }
           }
+          const float light = svalid[k] && sh.tfar[k] < 0 ? dark : lit;  // occluded: tfar set to -inf
           const bool need_albedo = o.color || !surf.albedo.empty();
           const Eigen::Vector3f a = need_albedo ? detail::albedo(g.material, pl) : Eigen::Vector3f::Zero();
           if (o.color)
             for (int c = 0; c < 3; ++c) px[c] = static_cast<std::uint8_t>(std::clamp(255.f * a[c] * light, 0.f, 255.f));
+          if (!pc.cast.empty()) {
+            const std::size_t i = static_cast<std::size_t>(y) * W + x;
+            pc.cast[i] = svalid[k] ? 1 : 0;
+            if (svalid[k]) {
+              PixelCache::Shade& sd = pc.shade[i];
+              sd.org[0] = sh.org_x[k], sd.org[1] = sh.org_y[k], sd.org[2] = sh.org_z[k];
+              sd.lit = lit, sd.dark = dark;
+              for (int c = 0; c < 3; ++c) sd.albedo[c] = a[c];
+            }
+          }
           out.instance.at(x, y) = b.instance_id;
           out.part.at(x, y) = g.part_id;
           // Every hit keeps its depth here; range limits and sensor effects come after the pass.

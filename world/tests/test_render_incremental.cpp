@@ -8,8 +8,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-
 using namespace bcse::world;
 using bcse::Pose;
 using bcse::Vec3;
@@ -74,12 +72,11 @@ TEST(RenderIncremental, EveryFrameEqualsAFullRenderByteForByte) {
     prev = a;
   }
   // The frames above really took the incremental path: the first traces all, a still frame
-  // nothing, a carry frame the mug, hand and arm with their shadows only.
+  // nothing, a carry frame the mug, hand and arm (their shadows cast only shadow rays again).
   EXPECT_DOUBLE_EQ(traced[0], 1.0);
   EXPECT_DOUBLE_EQ(traced[1], 0.0);
   for (int k = 5; k < 8; ++k) {
-    std::printf("traced %d %.3f\n", k, traced[static_cast<std::size_t>(k)]);
-    EXPECT_LT(traced[static_cast<std::size_t>(k)], 0.5) << "frame " << k;
+    EXPECT_LT(traced[static_cast<std::size_t>(k)], 0.25) << "frame " << k;
   }
 
   // A new camera pose renders every pixel again.
