@@ -9,6 +9,10 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <tuple>
 
 namespace bcse::world {
 
@@ -85,6 +89,7 @@ class Field {
       const int j = static_cast<int>(fy);
       row_[static_cast<std::size_t>(y)] = {j, s(fy - j)};
     }
+    norm_ = norms(W, H);
   }
   float at(int x, int y) const {
     const Node& c = col_[static_cast<std::size_t>(x)];
@@ -94,7 +99,7 @@ class Field {
     const float* r0 = &g_[static_cast<std::size_t>(r.k) * nx_ + c.k];
     const float* r1 = r0 + nx_;
     const float v = w00 * r0[0] + w10 * r0[1] + w01 * r1[0] + w11 * r1[1];
-    return v / std::sqrt(w00 * w00 + w10 * w10 + w01 * w01 + w11 * w11);
+    return v / (*norm_)[static_cast<std::size_t>(y) * col_.size() + static_cast<std::size_t>(x)];
   }
 
  private:
@@ -102,10 +107,30 @@ class Field {
     int k;    // grid index
     float w;  // smoothstep of the offset in the cell
   };
+  // The weights' norm per pixel depends on the image size and the cell only: computed once per
+  // (width, height, cell) and shared by every later frame and thread.
+  std::shared_ptr<const std::vector<float>> norms(int W, int H) const {
+    static std::mutex mu;
+    static std::map<std::tuple<int, int, float>, std::shared_ptr<const std::vector<float>>> cache;
+    std::lock_guard<std::mutex> lock(mu);
+    auto& slot = cache[{W, H, cell_}];
+    if (!slot) {
+      auto t = std::make_shared<std::vector<float>>(static_cast<std::size_t>(W) * H);
+      for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+          const float sx = col_[static_cast<std::size_t>(x)].w, sy = row_[static_cast<std::size_t>(y)].w;
+          const float w00 = (1 - sx) * (1 - sy), w10 = sx * (1 - sy), w01 = (1 - sx) * sy, w11 = sx * sy;
+          (*t)[static_cast<std::size_t>(y) * W + x] = std::sqrt(w00 * w00 + w10 * w10 + w01 * w01 + w11 * w11);
+        }
+      slot = std::move(t);
+    }
+    return slot;
+  }
   float cell_;
   int nx_, ny_;
   std::vector<float> g_;
   std::vector<Node> col_, row_;
+  std::shared_ptr<const std::vector<float>> norm_;
 };
 
 // std::round for 0 <= q < 2^52 without the libm call (no SSE4.1 rounding instruction at the
