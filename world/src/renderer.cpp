@@ -33,8 +33,35 @@ struct RBody {
   Eigen::Matrix3f R = Eigen::Matrix3f::Identity();  // linear part
   Eigen::Matrix3f N = Eigen::Matrix3f::Identity();  // normal matrix (inverse transpose)
   Eigen::Affine3f Tf = Eigen::Affine3f::Identity();
+  Eigen::AlignedBox3d local_bounds;  // of every vertex; empty for a body without triangles
   bool visible = true;
 };
+
+// The previous render's ideal pixels (before the sensor model) and what they were rendered from.
+struct PixelCache {
+  bool valid = false;
+  Eigen::Matrix4d camera = Eigen::Matrix4d::Zero();
+  CameraIntrinsics K;
+  bool color = false, shadows = false, surface = false;
+  std::vector<Eigen::Matrix4f> poses;  // per render body
+  std::vector<bool> visible;
+  ColorImage rgb;
+  DepthImage depth;
+  MaskImage instance, part;
+  IdealSurface surf;
+  // With sun shadows: what a pixel's colour needs when only its shadow ray may have changed.
+  struct Shade {
+    float org[3];     // the shadow ray's origin
+    float lit, dark;  // the light sum with the sun seen and with it occluded
+    float albedo[3];
+  };
+  std::vector<Shade> shade;
+  std::vector<std::uint8_t> cast;  // 1: the pixel casts a shadow ray
+};
+
+bool same_intrinsics(const CameraIntrinsics& a, const CameraIntrinsics& b) {
+  return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy && a.cx == b.cx && a.cy == b.cy;
+}
 
 }  // namespace
 
@@ -46,6 +73,8 @@ struct Renderer::Impl {
   std::size_t hand_first = 0;  // palm, forearm, upper arm
   bool dirty = true;
   std::size_t triangles = 0;
+  PixelCache cache;
+  double traced_fraction = 1;
 
   ~Impl() {
     for (auto& b : bodies) {
@@ -89,6 +118,8 @@ struct Renderer::Impl {
       rtcAttachGeometryByID(b.scene, geom, static_cast<unsigned>(i));
       rtcReleaseGeometry(geom);
       triangles += g.t.size();
+      if (!g.t.empty())
+        for (const auto& v : g.v) b.local_bounds.extend(v.cast<double>());
       b.parts.push_back(std::move(g));
     }
     rtcCommitScene(b.scene);
@@ -98,12 +129,13 @@ struct Renderer::Impl {
     const unsigned id = static_cast<unsigned>(bodies.size());
     rtcAttachGeometryByID(top, b.instance, id);
     bodies.push_back(std::move(b));
-    set_transform(id, Eigen::Affine3d::Identity());
+    set_transform(id, Eigen::Affine3d::Identity(), true);
     return id;
   }
 
-  void set_transform(std::size_t i, const Eigen::Affine3d& T) {
+  void set_transform(std::size_t i, const Eigen::Affine3d& T, bool force = false) {
     RBody& b = bodies.at(i);
+    if (!force && T.matrix() == b.T.matrix()) return;  // unchanged: no rebuild of the top-level BVH
     b.T = T;
     b.Tf = T.cast<float>();
     b.R = b.Tf.linear();
@@ -204,6 +236,85 @@ void Renderer::set_hand(const Pose& T_base_hand, const Vec3& shoulder, double /*
   show_hand(true);
 }
 
+double Renderer::last_traced_fraction() const { return impl_->traced_fraction; }
+
+namespace {
+
+// Marks the 4x4 tiles whose pixel rays may meet the convex hull of `pts` (world frame): the hull's
+// image is the 2-D hull of the projected points; each tile row takes that polygon's x-extent in its
+// band, with two pixels to spare for the rays' float rounding. A hull reaching behind the camera
+// marks every tile.
+void mark_hull(const std::vector<Vec3>& pts, const Eigen::Matrix3d& Rct, const Vec3& org, const CameraIntrinsics& K,
+               std::uint8_t mark, std::vector<std::uint8_t>& tiles) {
+  const int W = K.width, H = K.height, TX = (W + 3) / 4;
+  std::vector<Eigen::Vector2d> q;
+  q.reserve(pts.size());
+  for (const Vec3& p : pts) {
+    const Vec3 c = Rct * (p - org);
+    if (c.z() < 1e-3) {
+      for (auto& t : tiles) t = std::max(t, mark);
+      return;
+    }
+    q.emplace_back(K.fx * c.x() / c.z() + K.cx, K.fy * c.y() / c.z() + K.cy);
+  }
+  // Andrew's monotone chain.
+  std::sort(q.begin(), q.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  std::vector<Eigen::Vector2d> hull(2 * q.size() + 1);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], q[i]) <= 0) --k;
+    hull[k++] = q[i];
+  }
+  for (std::size_t i = q.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], q[i]) <= 0) --k;
+    hull[k++] = q[i];
+  }
+  hull.resize(k > 1 ? k - 1 : k);
+  double v0 = 1e300, v1 = -1e300;
+  for (const auto& p : hull) v0 = std::min(v0, p.y()), v1 = std::max(v1, p.y());
+  const int ty0 = std::max(0, static_cast<int>(std::floor((v0 - 2) / 4))), ty1 = std::min((H - 1) / 4, static_cast<int>(std::floor((v1 + 2) / 4)));
+  for (int ty = ty0; ty <= ty1; ++ty) {
+    const double y0 = 4.0 * ty - 2, y1 = 4.0 * ty + 5;  // the tile's pixel rows, widened
+    double u0 = 1e300, u1 = -1e300;
+    for (std::size_t i = 0; i < hull.size(); ++i) {
+      const Eigen::Vector2d& a = hull[i];
+      const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
+      if (a.y() >= y0 && a.y() <= y1) u0 = std::min(u0, a.x()), u1 = std::max(u1, a.x());
+      for (double y : {y0, y1})
+        if ((a.y() - y) * (b.y() - y) < 0) {
+          const double x = a.x() + (b.x() - a.x()) * (y - a.y()) / (b.y() - a.y());
+          u0 = std::min(u0, x), u1 = std::max(u1, x);
+        }
+    }
+    if (u0 > u1) continue;
+    const int x0 = static_cast<int>(std::max(0.0, std::floor(u0) - 2)), x1 = static_cast<int>(std::min(W - 1.0, std::ceil(u1) + 2));
+    for (int tx = x0 / 4; tx <= x1 / 4 && x0 <= x1; ++tx) {
+      std::uint8_t& t = tiles[static_cast<std::size_t>(ty) * TX + tx];
+      t = std::max(t, mark);
+    }
+  }
+}
+
+// Corners of a body's oriented bounding box at pose T, a millimetre larger along its own axes
+// (Embree's robust test accepts hits a hair outside a triangle); none for a body without triangles.
+void box_corners(const RBody& b, const Eigen::Matrix4f& T, std::vector<Vec3>& out) {
+  if (b.local_bounds.isEmpty()) return;
+  const Eigen::Matrix4d Td = T.cast<double>();
+  const Eigen::Matrix3d R = Td.topLeftCorner<3, 3>();
+  Vec3 axis[3];
+  for (int a = 0; a < 3; ++a) axis[a] = 1e-3 * R.col(a).normalized();
+  for (int i = 0; i < 8; ++i) {
+    Vec3 p = R * b.local_bounds.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)) + Td.topRightCorner<3, 1>();
+    for (int a = 0; a < 3; ++a) p += (i >> a & 1) ? axis[a] : Vec3(-axis[a]);
+    out.push_back(p);
+  }
+}
+
+}  // namespace
+
 RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics& K, const RenderOptions& o) {
   Impl& im = *impl_;
   if (im.dirty) {
@@ -211,11 +322,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
     im.dirty = false;
   }
   const int W = K.width, H = K.height;
-  RenderResult out;
-  out.color = ColorImage(W, H, 3);
-  out.depth = DepthImage(W, H, 1, 0.f);
-  out.instance = MaskImage(W, H, 1, 0);
-  out.part = MaskImage(W, H, 1, 0);
+  const int TX = (W + 3) / 4, TY = (H + 3) / 4;
   const Eigen::Matrix3f Rc = T_base_camera.linear().cast<float>();
   const Eigen::Vector3f org = T_base_camera.translation().cast<float>();
   const Light* sun = nullptr;
@@ -226,15 +333,130 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
     }
   RTCScene top = im.top;
   const bool sensor = !o.ideal && (o.depth_noise || o.depth_holes || o.sensor.depth_unit > 0);
-  IdealSurface surf;
-  if (sensor && o.depth_holes) {
-    surf.cos_view.assign(static_cast<std::size_t>(W) * H, 0.f);
-    surf.albedo.assign(static_cast<std::size_t>(W) * H, 1.f);
-  }
+  const bool need_surface = sensor && o.depth_holes;
 
-  tbb::parallel_for(tbb::blocked_range<int>(0, (H + 3) / 4), [&](const tbb::blocked_range<int>& rows) {
+  // Which tiles to trace: all of them, or (same camera and shading as the cached render) those a
+  // changed body can reach with a primary ray, at its old or new pose, or with a shadow ray (its
+  // bounds swept along the sun's direction down to the lowest receiver).
+  PixelCache& pc = im.cache;
+  const bool reuse = o.incremental && pc.valid && pc.camera == T_base_camera.matrix() && same_intrinsics(pc.K, K) &&
+                     pc.color == o.color && pc.shadows == o.shadows && pc.surface == need_surface &&
+                     pc.poses.size() == im.bodies.size();
+  // Per tile: 0 keep, 1 cast the shadow rays again (the primary rays cannot meet a changed body),
+  // 2 trace.
+  const bool shade_shadows = o.color && o.shadows && sun;
+  std::vector<std::uint8_t> tiles(static_cast<std::size_t>(TX) * TY, reuse ? 0 : 2);
+  if (reuse) {
+    const Eigen::Matrix3d Rct = T_base_camera.linear().transpose();
+    const Vec3 corg = T_base_camera.translation();
+    std::vector<Vec3> pts;
+    double floor_z = 1e300;  // lowest point any shadow can fall on
+    for (const RBody& b : im.bodies)
+      if (b.visible) {
+        pts.clear();
+        box_corners(b, b.Tf.matrix(), pts);
+        for (const Vec3& p : pts) floor_z = std::min(floor_z, p.z());
+      }
+    auto mark = [&](const RBody& b, const Eigen::Matrix4f& T) {
+      pts.clear();
+      box_corners(b, T, pts);
+      if (pts.empty()) return;
+      mark_hull(pts, Rct, corg, K, 2, tiles);
+      if (!shade_shadows) return;
+      const Vec3 d = sun->direction;  // unit, the way the light travels
+      double top = -1e300;
+      for (const Vec3& p : pts) top = std::max(top, p.z());
+      double t = 10.0;  // the shadow rays' reach
+      if (d.z() < -1e-6) t = std::min(t, std::max(0.0, (top - floor_z) / -d.z()) + 1e-3);
+      for (int i = 0; i < 8; ++i) pts.push_back(pts[static_cast<std::size_t>(i)] + t * d);
+      mark_hull(pts, Rct, corg, K, 1, tiles);
+    };
+    for (std::size_t i = 0; i < im.bodies.size(); ++i) {
+      const RBody& b = im.bodies[i];
+      const bool was = pc.visible[i], is = b.visible;
+      if (was == is && (!is || pc.poses[i] == b.Tf.matrix())) continue;
+      if (was) mark(b, pc.poses[i]);
+      if (is) mark(b, b.Tf.matrix());
+    }
+  } else {
+    pc.valid = true;
+    pc.camera = T_base_camera.matrix();
+    pc.K = K;
+    pc.color = o.color;
+    pc.shadows = o.shadows;
+    pc.surface = need_surface;
+    pc.rgb = ColorImage(W, H, 3);
+    pc.depth = DepthImage(W, H, 1, 0.f);
+    pc.instance = MaskImage(W, H, 1, 0);
+    pc.part = MaskImage(W, H, 1, 0);
+    pc.surf = IdealSurface{};
+    if (need_surface) {
+      pc.surf.cos_view.assign(static_cast<std::size_t>(W) * H, 0.f);
+      pc.surf.albedo.assign(static_cast<std::size_t>(W) * H, 1.f);
+    }
+    pc.shade.assign(shade_shadows ? static_cast<std::size_t>(W) * H : 0, PixelCache::Shade{});
+    pc.cast.assign(shade_shadows ? static_cast<std::size_t>(W) * H : 0, 0);
+  }
+  pc.poses.resize(im.bodies.size());
+  pc.visible.resize(im.bodies.size());
+  for (std::size_t i = 0; i < im.bodies.size(); ++i) pc.poses[i] = im.bodies[i].Tf.matrix(), pc.visible[i] = im.bodies[i].visible;
+  std::size_t traced = 0;
+  for (auto t : tiles) traced += t == 2;
+  im.traced_fraction = tiles.empty() ? 1.0 : static_cast<double>(traced) / static_cast<double>(tiles.size());
+  RenderResult out;
+  out.color = std::move(pc.rgb);
+  out.depth = std::move(pc.depth);
+  out.instance = std::move(pc.instance);
+  out.part = std::move(pc.part);
+  IdealSurface& surf = pc.surf;
+
+  tbb::parallel_for(tbb::blocked_range<int>(0, TY), [&](const tbb::blocked_range<int>& rows) {
     for (int ty = rows.begin(); ty != rows.end(); ++ty) {
-      for (int tx = 0; tx < (W + 3) / 4; ++tx) {
+      for (int tx = 0; tx < TX; ++tx) {
+        const std::uint8_t todo = tiles[static_cast<std::size_t>(ty) * TX + tx];
+        if (!todo) continue;
+        if (todo == 1) {
+          // Only the shadow rays: the same packet as when the tile was traced, the colour from
+          // the kept albedo and light sums.
+          alignas(64) RTCRay16 sh;
+          alignas(64) int sv[16];
+          int any = 0;
+          for (int k = 0; k < 16; ++k) {
+            const int x = tx * 4 + (k & 3), y = ty * 4 + (k >> 2);
+            sv[k] = 0;
+            if (x >= W || y >= H) continue;
+            const std::size_t i = static_cast<std::size_t>(y) * W + x;
+            if (!pc.cast[i]) continue;
+            const PixelCache::Shade& sd = pc.shade[i];
+            sh.org_x[k] = sd.org[0];
+            sh.org_y[k] = sd.org[1];
+            sh.org_z[k] = sd.org[2];
+            sh.dir_x[k] = static_cast<float>(-sun->direction.x());
+            sh.dir_y[k] = static_cast<float>(-sun->direction.y());
+            sh.dir_z[k] = static_cast<float>(-sun->direction.z());
+            sh.tnear[k] = 1e-4f;
+            sh.tfar[k] = 10.f;
+            sh.time[k] = 0.f;
+            sh.mask[k] = 0xFFFFFFFFu;
+            sh.id[k] = static_cast<unsigned>(k);
+            sh.flags[k] = 0;
+            sv[k] = -1;
+            any = 1;
+          }
+          if (!any) continue;
+          RTCIntersectContext sctx;
+          rtcInitIntersectContext(&sctx);
+          rtcOccluded16(sv, top, &sctx, &sh);
+          for (int k = 0; k < 16; ++k) {
+            if (!sv[k]) continue;
+            const int x = tx * 4 + (k & 3), y = ty * 4 + (k >> 2);
+            const PixelCache::Shade& sd = pc.shade[static_cast<std::size_t>(y) * W + x];
+            const float light = sh.tfar[k] < 0 ? sd.dark : sd.lit;
+            std::uint8_t* px = &out.color.at(x, y, 0);
+            for (int c = 0; c < 3; ++c) px[c] = static_cast<std::uint8_t>(std::clamp(255.f * sd.albedo[c] * light, 0.f, 255.f));
+          }
+          continue;
+        }
         alignas(64) RTCRayHit16 rh;
         alignas(64) int valid[16];
         for (int k = 0; k < 16; ++k) {
@@ -309,6 +531,16 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
           const int x = tx * 4 + (k & 3), y = ty * 4 + (k >> 2);
           std::uint8_t* px = &out.color.at(x, y, 0);
           if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
+            // Nothing hit: the cached pixel may have held a body.
+            out.instance.at(x, y) = 0;
+            out.part.at(x, y) = 0;
+            out.depth.at(x, y) = 0.f;
+            if (!pc.cast.empty()) pc.cast[static_cast<std::size_t>(y) * W + x] = 0;
+            if (!surf.albedo.empty()) {
+              const std::size_t i = static_cast<std::size_t>(y) * W + x;
+              surf.cos_view[i] = 0.f;
+              surf.albedo[i] = 1.f;
+            }
             if (!o.color) continue;
             const float s = static_cast<float>(y) / H;  // dim backdrop, darker towards the floor
             px[0] = static_cast<std::uint8_t>(70 - 30 * s);
@@ -324,25 +556,40 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
           const Eigen::Vector3f d(rh.ray.dir_x[k], rh.ray.dir_y[k], rh.ray.dir_z[k]);
           const Eigen::Vector3f pw = org + rh.ray.tfar[k] * d;
           const Eigen::Vector3f& n = nrm[k];
-          float light = 0;
+          // The light sum with the sun seen and with it occluded, in the same order of terms.
+          float lit = 0, dark = 0;
           if (o.color)
           for (const auto& l : im.lights) {
             if (l.type == Light::Type::Ambient) {
-              light += static_cast<float>(l.intensity);
+              lit += static_cast<float>(l.intensity);
+              dark += static_cast<float>(l.intensity);
             } else if (l.type == Light::Type::Directional) {
-              float c = std::max(0.f, n.dot(-l.direction.cast<float>()));
-              if (&l == sun && svalid[k] && sh.tfar[k] < 0) c = 0;  // occluded: tfar set to -inf
-              light += static_cast<float>(l.intensity) * c;
+              const float c = std::max(0.f, n.dot(-l.direction.cast<float>()));
+              lit += static_cast<float>(l.intensity) * c;
+              dark += static_cast<float>(l.intensity) * (&l == sun && svalid[k] ? 0.f : c);
             } else {
               const Eigen::Vector3f to = l.position.cast<float>() - pw;
               const float dist = to.norm();
-              light += static_cast<float>(l.intensity) * std::max(0.f, n.dot(to / dist)) / std::max(0.25f, dist * dist);
+              const float e = static_cast<float>(l.intensity) * std::max(0.f, n.dot(to / dist)) / std::max(0.25f, dist * dist);
+              lit += e;
+              dark += e;
             }
           }
+          const float light = svalid[k] && sh.tfar[k] < 0 ? dark : lit;  // occluded: tfar set to -inf
           const bool need_albedo = o.color || !surf.albedo.empty();
           const Eigen::Vector3f a = need_albedo ? detail::albedo(g.material, pl) : Eigen::Vector3f::Zero();
           if (o.color)
             for (int c = 0; c < 3; ++c) px[c] = static_cast<std::uint8_t>(std::clamp(255.f * a[c] * light, 0.f, 255.f));
+          if (!pc.cast.empty()) {
+            const std::size_t i = static_cast<std::size_t>(y) * W + x;
+            pc.cast[i] = svalid[k] ? 1 : 0;
+            if (svalid[k]) {
+              PixelCache::Shade& sd = pc.shade[i];
+              sd.org[0] = sh.org_x[k], sd.org[1] = sh.org_y[k], sd.org[2] = sh.org_z[k];
+              sd.lit = lit, sd.dark = dark;
+              for (int c = 0; c < 3; ++c) sd.albedo[c] = a[c];
+            }
+          }
           out.instance.at(x, y) = b.instance_id;
           out.part.at(x, y) = g.part_id;
           // Every hit keeps its depth here; range limits and sensor effects come after the pass.
@@ -356,6 +603,11 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
       }
     }
   });
+  // The traced pixels are the cache for the next render; the sensor model works on copies.
+  pc.rgb = out.color;
+  pc.depth = out.depth;
+  pc.instance = out.instance;
+  pc.part = out.part;
   if (sensor) {
     apply_sensor_model(o.sensor, {o.depth_noise, o.depth_holes, o.seed, o.frame_index}, K, surf, out.depth,
                        o.color ? &out.color : nullptr);
