@@ -1,5 +1,6 @@
 # Built-in demo scene: a person moves a mug, puts the pear into the basket, slides the flower,
-# carries a block behind the wall (hidden from the camera: the search has to find it) and covers a
+# carries a block from the far side of the table behind the wall (seen in the history, hidden from
+# the camera at the end: the search starts from where the history last saw it) and covers a
 # ball with a cup. Every query target lies within reach of the arm (base at the origin):
 # top-down grasps with pre-grasp and lift reach about 0.5 m; the camera pose is one the arm holds
 # (bcse scene check --reach scenes/default.yaml).
@@ -63,7 +64,7 @@ objects:
   - name: green_block
     type: box
     size: [0.05, 0.05, 0.05]
-    position: [0.2, -0.32]
+    position: [0.5, -0.02]
     yaw: 20
     mass: 0.12
     material: {color: [40, 160, 60], color2: [120, 180, 130], texture: checker, scale: 0.015}
