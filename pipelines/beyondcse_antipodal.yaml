@@ -2,9 +2,8 @@
 # grasp_generator.antipodal in the sub-program grasp_target instead of
 # grasp.topdown: a feasible plan, a target-centred refinement view (it counts
 # against view_budget) or abstention with its reason. Not yet the default: on
-# scenes/default.yaml it lifts none of the three queries today (after two
-# refinement views the driver refuses the candidates' paths through unknown map
-# space; plugins/grasp/antipodal/README.md).
+# scenes/default.yaml it abstains on all four queries today (no collision-free
+# antipodal pose after two refinement views; plugins/grasp/antipodal/README.md).
 bcse: 1
 extends: beyondcse.yaml
 name: beyondcse_antipodal
