@@ -419,14 +419,19 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
       const Vec3 y(std::cos(yaw), std::sin(yaw), 0), z(0, 0, -1), x = y.cross(z);
       for (const double depth : {0.02, 0.035}) {
         const double zc = std::max(p_star.z() - depth, out.support_height + tip + 0.006);
-        double lo = 1e9, hi = -1e9;
+        // The target object's points in the fingers' strip at their height.
+        std::vector<std::size_t> strip;
         for (int j : near) {
           const auto ju = static_cast<std::size_t>(j);
           if (label[ju] != TargetObject) continue;
           const Vec3 d = P(ju) - p_star;
-          if (std::abs(d.dot(x)) > 0.5 * gr.finger_size.x() || P(ju).z() < zc - tip || P(ju).z() > p_star.z() + 0.005)
-            continue;
-          lo = std::min(lo, d.dot(y)), hi = std::max(hi, d.dot(y));
+          if (std::abs(d.dot(x)) <= 0.5 * gr.finger_size.x() && P(ju).z() >= zc - tip && P(ju).z() <= p_star.z() + 0.005)
+            strip.push_back(ju);
+        }
+        double lo = 1e9, hi = -1e9;
+        for (const std::size_t ju : strip) {
+          const double t = (P(ju) - p_star).dot(y);
+          lo = std::min(lo, t), hi = std::max(hi, t);
         }
         if (hi < lo || hi - lo > max_span) continue;
         // The faces the fingers meet must face them (inside the friction cone), as for
@@ -435,12 +440,8 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
         // the rim shows it.
         int lo_in = 0, lo_all = 0, hi_in = 0, hi_all = 0;
         const double cos_cone = std::cos(cone);
-        for (int j : near) {
-          const auto ju = static_cast<std::size_t>(j);
-          if (label[ju] != TargetObject) continue;
+        for (const std::size_t ju : strip) {
           const Vec3 d = P(ju) - p_star;
-          if (std::abs(d.dot(x)) > 0.5 * gr.finger_size.x() || P(ju).z() < zc - tip || P(ju).z() > p_star.z() + 0.005)
-            continue;
           Vec3 n = N(ju);
           if (std::abs(n.z()) > 0.5) continue;  // a top or bottom face: the fingers slide along it
           n.z() = 0;                            // the vertical fingers meet the face's horizontal part
