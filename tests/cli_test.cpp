@@ -1,4 +1,6 @@
 // The bcse command as a user runs it: exit codes, stdout/stderr split, --json.
+#include "bcse_command.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -13,21 +15,9 @@
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int code;
-  std::string out;
-};
-// Runs bcse with stdout captured; stderr goes to the given file.
-// `memory_limit` (bytes, 0 = none) applies RLIMIT_AS to the command (ulimit -v).
+using Result = bcse_test::CommandResult;
 Result bcse(const std::string& args, const std::string& err_file = "/dev/null", std::size_t memory_limit = 0) {
-  std::string cmd = std::string(BCSE_BIN) + " " + args + " 2>" + err_file;
-  if (memory_limit) cmd = "ulimit -v " + std::to_string(memory_limit >> 10) + " && " + cmd;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return bcse_test::run_bcse(args, err_file, memory_limit);
 }
 std::string slurp(const fs::path& f) {
   std::FILE* in = std::fopen(f.c_str(), "r");

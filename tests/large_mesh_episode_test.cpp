@@ -4,6 +4,8 @@
 // Time: world/bench/bench_inputs.cpp.
 #include "../world/tests/large_mesh.hpp"
 
+#include "bcse_command.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -20,16 +22,10 @@ TEST(LargeMeshEpisode, MillionTriangleSceneRunsAnEpisode) {
   const fs::path dir = fs::temp_directory_path() / ("bcse-large-mesh-episode-" + std::to_string(getpid()));
   fs::remove_all(dir);
   const fs::path scene = bcse::world::test::write_large_mesh_scene(dir / "scene", 1000000);
-  const std::string cmd = std::string(BCSE_BIN) + " run " + BCSE_PROJECT_PIPELINES + "/examples/past_sighting.yaml --scene " +
-                          scene.string() + " --json --out " + (dir / "out").string() + " 2>" + (dir / "err.txt").string();
-  FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  std::string text;
-  std::array<char, 4096> buf{};
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) text.append(buf.data(), n);
-  const int status = pclose(p);
-  ASSERT_TRUE(WIFEXITED(status));
-  const int code = WEXITSTATUS(status);
+  const auto [code, text] = bcse_test::run_bcse("run " + std::string(BCSE_PROJECT_PIPELINES) +
+                                                  "/examples/past_sighting.yaml --scene " + scene.string() +
+                                                  " --json --out " + (dir / "out").string(),
+                                              (dir / "err.txt").string());
   if (code != 0) fs::remove_all(dir);
   ASSERT_EQ(code, 0) << text;
   const auto j = nlohmann::json::parse(text);

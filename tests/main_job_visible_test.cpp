@@ -1,6 +1,8 @@
 // The main job as a user runs it on the visible set: the oracle reasoner finds each target,
 // the pixel is lifted and grasped in the simulated world. The scenes are solvable by the arm
 // (robot/reach), so at least 8 of the 10 queries must end with the target lifted.
+#include "bcse_command.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -19,16 +21,11 @@ namespace fs = std::filesystem;
 TEST(MainJob, DISABLED_VisibleSetGraspsTheTargetInAtLeastEightOfTenQueries) {
   const fs::path out = fs::temp_directory_path() / ("bcse-main-visible-" + std::to_string(getpid()));
   fs::remove_all(out);
-  const std::string cmd = std::string(BCSE_BIN) + " run " + BCSE_PROJECT_PIPELINES + "/main.yaml --scene " +
-                          BCSE_SCENES_DIR + "/visible/ --json --out " + out.string() + " 2>" + (out.string() + ".err");
-  FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  std::string text;
-  std::array<char, 4096> buf{};
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) text.append(buf.data(), n);
-  const int status = pclose(p);
-  ASSERT_TRUE(WIFEXITED(status));
-  ASSERT_NE(WEXITSTATUS(status), 2) << "usage or input error; see " << out.string() << ".err";
+  const auto [code, text] = bcse_test::run_bcse("run " + std::string(BCSE_PROJECT_PIPELINES) + "/main.yaml --scene " +
+                                                  BCSE_SCENES_DIR + "/visible/ --json --out " + out.string(),
+                                              out.string() + ".err");
+  ASSERT_GE(code, 0) << "bcse did not exit";
+  ASSERT_NE(code, 2) << "usage or input error; see " << out.string() << ".err";
   const auto j = nlohmann::json::parse(text);
   EXPECT_EQ(j["summary"]["episodes"], 10);
   EXPECT_EQ(j["summary"]["errors"], 0);
