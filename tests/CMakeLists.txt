@@ -9,13 +9,16 @@ add_executable(framework_tests
   cli_test.cpp
 )
 target_link_libraries(framework_tests PRIVATE bcse_core GTest::gtest GTest::gtest_main)
-add_dependencies(framework_tests fixture_good fixture_wrong_abi fixture_abi_2 fixture_wrong_fingerprint fixture_no_entry
+add_dependencies(framework_tests fixture_good fixture_wrong_abi fixture_abi_3 fixture_wrong_fingerprint fixture_no_entry
   fixture_duplicate fixture_throwing_register fixture_half_bad fixture_crashing_ctor fixture_exiting_ctor)
 if(TARGET bcse)
   add_dependencies(framework_tests bcse)
 endif()
 if(TARGET bcse_std)
   add_dependencies(framework_tests bcse_std)
+endif()
+if(TARGET bcse_robot_sim)
+  add_dependencies(framework_tests bcse_robot_sim)  # Cli.ArmHome...: the driver's declared params
 endif()
 target_compile_definitions(framework_tests PRIVATE
   BCSE_FIXTURE_DIR="${BCSE_FIXTURE_DIR}"
@@ -34,6 +37,15 @@ add_test(NAME sdk.OutOfTreePluginBuildsLoadsAndRuns
           -DWORK_DIR=${CMAKE_BINARY_DIR}/sdk-test -DGENERATOR=${CMAKE_GENERATOR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree.cmake)
 set_tests_properties(sdk.OutOfTreePluginBuildsLoadsAndRuns PROPERTIES LABELS "slow;sdk" TIMEOUT 600)
+
+# The installed bcse, from another folder, on its own share/bcse (scenes, arm model,
+# pipelines): install, no source path in the binaries, validate, one episode (slow).
+if(TARGET bcse AND TARGET bcse_robot_sim)
+  add_test(NAME install.InstalledBcseRunsTheDefaultSceneFromItsPrefix
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_BINARY_DIR}/install-test -P ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_bcse.cmake)
+  set_tests_properties(install.InstalledBcseRunsTheDefaultSceneFromItsPrefix PROPERTIES LABELS "slow;install" TIMEOUT 600)
+endif()
 
 # The main job on scenes/visible through the CLI (about a minute or two: label slow).
 if(TARGET bcse AND TARGET bcse_robot_sim)

@@ -172,3 +172,29 @@ TEST(Cli, CrashingOrExitingLibraryIsNamedByValidateAndPlugins) {
     fs::remove(pipe);
   }
 }
+
+// robot_driver.sim declares `home` as 6 values (its arm's joints): a shorter list is
+// refused by validate with its place, in a file or on the command line, not at configure.
+TEST(Cli, ArmHomeOfTheWrongLengthIsRefusedAtValidateWithItsPlace) {
+  const fs::path pipe = fs::temp_directory_path() / ("bcse-cli-home-" + std::to_string(getpid()) + ".yaml");
+  auto write = [&](const std::string& home) {
+    std::FILE* f = std::fopen(pipe.c_str(), "w");
+    std::fprintf(f, "bcse: 1\nstages:\n  robot:\n    plugin: robot_driver.sim\n    params: {home: %s}\n"
+                    "  src: {plugin: fixture.source}\nprogram:\n  - call: robot.observe\n    out: {frame: frame}\n"
+                    "  - call: src.emit\nresult: {success: flag}\n", home.c_str());
+    std::fclose(f);
+  };
+  const fs::path kErr = err_file();
+  write("[0.0, -0.6, 1.6, -1.0, 1.5708, 0.0]");
+  EXPECT_EQ(bcse(kFixtures + "validate " + pipe.string(), kErr.string()).code, 0) << slurp(kErr);
+  EXPECT_EQ(bcse(kFixtures + "validate " + pipe.string() + " --set robot.home=[1,2]", kErr.string()).code, 2);
+  EXPECT_NE(slurp(kErr).find("--set robot.home=[1,2]: error: param 'robot.home' has 2 values, expected exactly 6"),
+            std::string::npos)
+      << slurp(kErr);
+  write("[1, 2]");
+  EXPECT_EQ(bcse(kFixtures + "validate " + pipe.string(), kErr.string()).code, 2);
+  EXPECT_NE(slurp(kErr).find(pipe.string() + ":5:19: error: param 'robot.home' has 2 values, expected exactly 6"),
+            std::string::npos)
+      << slurp(kErr);
+  fs::remove(pipe);
+}

@@ -44,11 +44,11 @@ TEST(Loader, WrongAbiVersionIsRejectedBeforeAnyCall) {
   EXPECT_TRUE(reg.types().empty());
 }
 
-TEST(Loader, PluginBuiltAgainstAbi2IsRejected) {
-  static_assert(BCSE_ABI_VERSION == 3u, "ABI 3: GraspGenerator::generate(GraspRequest), RobotDriver::check_grasp");
+TEST(Loader, PluginBuiltAgainstAbi3IsRejected) {
+  static_assert(BCSE_ABI_VERSION == 4u, "ABI 4: ParamSpec::length (list params of a fixed length)");
   Registry reg;
-  std::string e = load_error("abi_2", reg);
-  EXPECT_NE(e.find("plugin ABI version 2, but this core speaks version 3; rebuild the plugin against this SDK"),
+  std::string e = load_error("abi_3", reg);
+  EXPECT_NE(e.find("plugin ABI version 3, but this core speaks version 4; rebuild the plugin against this SDK"),
             std::string::npos)
       << e;
   EXPECT_TRUE(reg.types().empty());
@@ -66,7 +66,7 @@ TEST(Loader, MissingEntrySymbolIsNamed) {
   EXPECT_NE(e.find("no_entry.so: not a BeyondCSe plugin: no symbol 'bcse_plugin_entry'"), std::string::npos) << e;
 }
 
-TEST(Loader, FileThatIsNotASharedObject) {
+TEST(Loader, FileThatIsNotAnElfLibrary) {
   Registry reg;
   std::string e = load_error("not_elf", reg);
   EXPECT_NE(e.find("not_elf.so: cannot open: "), std::string::npos) << e;
@@ -112,6 +112,20 @@ TEST(Loader, SpecChecksNameDuplicateOpsAndImpossibleRanges) {
     EXPECT_NE(std::string(e.what()).find("param 'gain' has min > max"), std::string::npos) << e.what();
   }
   s.params = {param_int("n", 50, 0, 10, "")};
+  EXPECT_THROW(Registry::check_spec(s, f), std::invalid_argument);
+  // A declared list length the default does not have, or a length on a scalar.
+  s.params = {param_list_fixed("home", {0, 0, 0}, "")};
+  EXPECT_NO_THROW(Registry::check_spec(s, f));
+  s.params[0].length = 6;
+  try {
+    Registry::check_spec(s, f);
+    ADD_FAILURE() << "a 3-value default of a 6-value list accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("param 'home' has a default of 3 values but declares length 6"), std::string::npos)
+        << e.what();
+  }
+  s.params = {param_double("gain", 1.0, {}, {}, "")};
+  s.params[0].length = 1;
   EXPECT_THROW(Registry::check_spec(s, f), std::invalid_argument);
   s.params = {};
   s.ops = {{"go", "", {out_port("x", "int", ""), out_port("x", "bool", "")}}};

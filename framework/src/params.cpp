@@ -17,24 +17,28 @@ const char* to_string(ParamType t) {
 }
 
 ParamSpec param_bool(std::string name, bool def, std::string desc) {
-  return {std::move(name), ParamType::Bool, def, {}, {}, {}, std::move(desc)};
+  return {std::move(name), ParamType::Bool, def, {}, {}, {}, std::move(desc), {}};
 }
 ParamSpec param_int(std::string name, std::int64_t def, std::optional<double> min, std::optional<double> max,
                     std::string desc) {
-  return {std::move(name), ParamType::Int, def, min, max, {}, std::move(desc)};
+  return {std::move(name), ParamType::Int, def, min, max, {}, std::move(desc), {}};
 }
 ParamSpec param_double(std::string name, double def, std::optional<double> min, std::optional<double> max,
                        std::string desc) {
-  return {std::move(name), ParamType::Double, def, min, max, {}, std::move(desc)};
+  return {std::move(name), ParamType::Double, def, min, max, {}, std::move(desc), {}};
 }
 ParamSpec param_string(std::string name, std::string def, std::vector<std::string> choices, std::string desc) {
-  return {std::move(name), ParamType::String, std::move(def), {}, {}, std::move(choices), std::move(desc)};
+  return {std::move(name), ParamType::String, std::move(def), {}, {}, std::move(choices), std::move(desc), {}};
 }
 ParamSpec param_path(std::string name, std::string def, std::string desc) {
-  return {std::move(name), ParamType::Path, std::move(def), {}, {}, {}, std::move(desc)};
+  return {std::move(name), ParamType::Path, std::move(def), {}, {}, {}, std::move(desc), {}};
 }
 ParamSpec param_list(std::string name, std::vector<double> def, std::string desc) {
-  return {std::move(name), ParamType::DoubleList, std::move(def), {}, {}, {}, std::move(desc)};
+  return {std::move(name), ParamType::DoubleList, std::move(def), {}, {}, {}, std::move(desc), {}};
+}
+ParamSpec param_list_fixed(std::string name, std::vector<double> def, std::string desc) {
+  const std::size_t n = def.size();
+  return {std::move(name), ParamType::DoubleList, std::move(def), {}, {}, {}, std::move(desc), n};
 }
 
 const ParamValue& Params::at(const std::string& name) const {

@@ -101,6 +101,11 @@ std::optional<ParamValue> convert(const ParamSpec& spec, const RawValue& r, cons
         d.error(r.loc, what + " has the wrong type: got " + scalar_text() + ", expected a list of numbers");
         return std::nullopt;
       }
+      if (spec.length && r.items.size() != *spec.length) {
+        d.error(r.loc, what + " has " + std::to_string(r.items.size()) + (r.items.size() == 1 ? " value" : " values") +
+                           ", expected exactly " + std::to_string(*spec.length));
+        return std::nullopt;
+      }
       std::vector<double> out;
       bool ok = true;
       for (size_t i = 0; i < r.items.size(); ++i) {

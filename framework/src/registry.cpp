@@ -35,6 +35,14 @@ void Registry::check_spec(const StageSpec& spec, const StageFactory& factory) {
     if (const auto* l = std::get_if<std::vector<double>>(&p.default_value))
       for (double v : *l) bad_default |= out_of_range(v);
     if (bad_default) throw std::invalid_argument("stage '" + t + "' param '" + p.name + "' has a default outside its range");
+    if (p.length) {
+      const auto* l = std::get_if<std::vector<double>>(&p.default_value);
+      if (p.type != ParamType::DoubleList || !l)
+        throw std::invalid_argument("stage '" + t + "' param '" + p.name + "' declares a length but is not a list");
+      if (l->size() != *p.length)
+        throw std::invalid_argument("stage '" + t + "' param '" + p.name + "' has a default of " + std::to_string(l->size()) +
+                                    " values but declares length " + std::to_string(*p.length));
+    }
   }
   std::set<std::string> ops;
   for (const auto& op : spec.ops) {

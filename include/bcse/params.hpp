@@ -4,6 +4,7 @@
 
 #include "bcse/export.hpp"
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -26,6 +27,7 @@ struct ParamSpec {
   std::optional<double> max;
   std::vector<std::string> choices;  ///< allowed values of a String param; empty = any
   std::string description;
+  std::optional<std::size_t> length;  ///< DoubleList only: the exact number of values; empty = any (ABI 4)
 };
 
 // Short constructors, so a stage's declaration reads as a table.
@@ -39,6 +41,8 @@ BCSE_API ParamSpec param_string(std::string name, std::string def, std::vector<s
 /// A file or folder; a relative value is resolved against the file that set it.
 BCSE_API ParamSpec param_path(std::string name, std::string def, std::string desc);
 BCSE_API ParamSpec param_list(std::string name, std::vector<double> def, std::string desc);
+/// A list of exactly def.size() numbers (a joint vector, a position): checked when the pipeline loads.
+BCSE_API ParamSpec param_list_fixed(std::string name, std::vector<double> def, std::string desc);
 
 /// Resolved parameter values of one stage instance; every declared param is present.
 class BCSE_API Params {

@@ -16,7 +16,7 @@
 #include <memory>
 #include <type_traits>
 
-#define BCSE_ABI_VERSION 3u
+#define BCSE_ABI_VERSION 4u
 #define BCSE_SDK_VERSION "0.1"
 
 #define BCSE_STR2(x) #x

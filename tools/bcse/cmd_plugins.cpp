@@ -25,6 +25,7 @@ json spec_json(const StageType& t) {
     if (p.min) pj["min"] = *p.min;
     if (p.max) pj["max"] = *p.max;
     if (!p.choices.empty()) pj["choices"] = p.choices;
+    if (p.length) pj["length"] = *p.length;
     params.push_back(pj);
   }
   j["params"] = params;
@@ -44,6 +45,7 @@ std::string default_text(const ParamSpec& p) {
   std::string s = default_json(p.default_value).dump();
   if (p.min || p.max)
     s += "  range [" + (p.min ? json(*p.min).dump() : "-inf") + ", " + (p.max ? json(*p.max).dump() : "inf") + "]";
+  if (p.length) s += "  exactly " + std::to_string(*p.length) + " values";
   if (!p.choices.empty()) {
     s += "  one of";
     for (const auto& c : p.choices) s += " " + c;

@@ -2,6 +2,7 @@
 
 #include "scene_conversion.hpp"
 
+#include <bcse/framework/data_dir.hpp>
 #include <bcse/roles/mapping.hpp>
 #include <bcse/robot/observation_pose.hpp>
 
@@ -62,7 +63,9 @@ StageSpec SimRobotDriver::spec() {
       .params = {
           param_path("scene", "", "scene file or folder of scene files; empty: the built-in default scene"),
           param_path("urdf", "", "robot URDF; empty: the project's arm (robot/models/bcse_arm.urdf)"),
-          param_list("home", {0.0, -0.6, 1.6, -1.0, 1.5708, 0.0}, "IK seed for the scene's observation pose"),
+          // Six values, checked at validate: this driver drives 6-DoF arms (configure refuses another URDF).
+          param_list_fixed("home", {0.0, -0.6, 1.6, -1.0, 1.5708, 0.0},
+                           "IK seed for the scene's observation pose: one value per arm joint (6)"),
           param_double("path_resolution", 0.02, 0.001, 0.2, "rad between checked samples of a joint path"),
           param_double("scene_padding", 0.005, 0.0, 0.02, "safety distance to the scene (m)"),
           param_int("planner_attempts", 1, 0, 10,
@@ -83,13 +86,17 @@ StageSpec SimRobotDriver::spec() {
 }
 
 void SimRobotDriver::configure(const Params& p, Context& ctx) {
-  default_scene_ = p.get_string("scene").empty() ? std::string(BCSE_DEFAULT_SCENE) : p.get_string("scene");
+  // The built-in scene: share/bcse/scenes of the install or the build tree (bcse/framework/data_dir.hpp).
+  default_scene_ = p.get_string("scene").empty() ? data_file("scenes/default.yaml").string() : p.get_string("scene");
   const std::string urdf = p.get_string("urdf").empty() ? robot::default_robot_urdf() : p.get_string("urdf");
   model_ = robot::RobotModel::load(urdf);
   if (model_->camera_link().empty()) throw std::runtime_error("URDF '" + urdf + "' has no camera_color_optical_frame");
   gripper_ = robot::GripperSpec::from_model(*model_);
   home_ = p.get_list("home");
-  if (home_.size() != model_->dof()) throw std::runtime_error("param home needs " + std::to_string(model_->dof()) + " values");
+  // `home` is declared (and checked at validate) with 6 values, the shipped arm's joints.
+  if (model_->dof() != home_.size())
+    throw std::runtime_error("URDF '" + urdf + "' has an arm of " + std::to_string(model_->dof()) +
+                             " joints, but robot_driver.sim drives 6-DoF arms (its param home has 6 values)");
   motion_.path_resolution = p.get_double("path_resolution");
   motion_.ik.solutions_to_compare = 3;  // prefer short joint motions
   motion_.planner_attempts = static_cast<int>(p.get_int("planner_attempts"));
