@@ -4,6 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(bcse_core SHARED
   src/sdk_types.cpp
+  src/data_dir.cpp
   src/params.cpp
   src/roles.cpp
   src/belief_model.cpp
@@ -32,6 +33,23 @@ target_link_libraries(bcse_core PUBLIC bcse_sdk ${CMAKE_DL_LIBS}
   PRIVATE yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json)
 target_compile_definitions(bcse_core PRIVATE
   BCSE_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/bcse/plugins")
+# The shipped data, relative to the library (framework/include/bcse/framework/data_dir.hpp):
+# only this relative path is compiled in, never a source or build path.
+file(RELATIVE_PATH bcse_data_from_libdir ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_FULL_DATADIR}/bcse)
+target_compile_definitions(bcse_core PRIVATE BCSE_DATA_FROM_LIBDIR="${bcse_data_from_libdir}")
+
+# bcse_data(<file or folder>): ships it as share/bcse/<name>: installed there, and
+# linked into build/share/bcse so that the build tree has the installed layout.
+function(bcse_data src)
+  get_filename_component(name ${src} NAME)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/bcse)
+  file(CREATE_LINK ${src} ${CMAKE_BINARY_DIR}/share/bcse/${name} SYMBOLIC)
+  if(IS_DIRECTORY ${src})
+    install(DIRECTORY ${src} DESTINATION ${CMAKE_INSTALL_DATADIR}/bcse)
+  else()
+    install(FILES ${src} DESTINATION ${CMAKE_INSTALL_DATADIR}/bcse)
+  endif()
+endfunction()
 
 install(TARGETS bcse_core bcse_sdk EXPORT BeyondCSeTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

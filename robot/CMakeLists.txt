@@ -25,10 +25,9 @@ target_include_directories(bcse_robot PUBLIC
 target_include_directories(bcse_robot SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(bcse_robot
   PUBLIC bcse_sdk
-  PRIVATE PkgConfig::BCSE_URDFDOM PkgConfig::BCSE_KDL ${BULLET_LIBRARIES} assimp::assimp)
-# The project's own arm model, found by the tests and the driver without a path guess.
-target_compile_definitions(bcse_robot PRIVATE
-  BCSE_ROBOT_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+  PRIVATE bcse_core PkgConfig::BCSE_URDFDOM PkgConfig::BCSE_KDL ${BULLET_LIBRARIES} assimp::assimp)
+# The project's own arm model: share/bcse/models, found through bcse::data_file (no path compiled in).
+bcse_data(${CMAKE_CURRENT_SOURCE_DIR}/models)
 
 if(BCSE_BUILD_TESTS)
   add_subdirectory(tests)

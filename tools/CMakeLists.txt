@@ -25,9 +25,9 @@ if(TARGET bcse_reach)
   target_link_libraries(bcse PRIVATE bcse_reach)
   target_compile_definitions(bcse PRIVATE BCSE_HAVE_REACH)
 endif()
-target_compile_definitions(bcse PRIVATE BCSE_VERSION="${PROJECT_VERSION}"
-  BCSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(bcse PRIVATE BCSE_VERSION="${PROJECT_VERSION}")
 set_target_properties(bcse PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS bcse RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/pipelines DESTINATION ${CMAKE_INSTALL_DATADIR}/bcse)
-install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/bcse/bench/bench_plots.py DESTINATION ${CMAKE_INSTALL_DATADIR}/bcse)
+# share/bcse/pipelines and share/bcse/bench_plots.py, found through bcse::data_file.
+bcse_data(${PROJECT_SOURCE_DIR}/pipelines)
+bcse_data(${CMAKE_CURRENT_SOURCE_DIR}/bcse/bench/bench_plots.py)

@@ -32,10 +32,10 @@ target_include_directories(bcse_world PUBLIC
 target_include_directories(bcse_world SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS} /usr/include/stb)
 target_link_libraries(bcse_world
   PUBLIC bcse_sdk
-  PRIVATE embree TBB::tbb ${BULLET_LIBRARIES} assimp::assimp yaml-cpp)
-target_compile_definitions(bcse_world PRIVATE BCSE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
-# The built-in demo scene ships with the project; installed copies are looked up there too.
-target_compile_definitions(bcse_world PUBLIC BCSE_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/scenes/default.yaml")
+  PRIVATE bcse_core embree TBB::tbb ${BULLET_LIBRARIES} assimp::assimp yaml-cpp)
+# The shipped scenes (the built-in default.yaml, the sets, their meshes): share/bcse/scenes,
+# found through bcse::data_file("scenes/...") in an install and in the build tree alike.
+bcse_data(${PROJECT_SOURCE_DIR}/scenes)
 
 if(BCSE_BUILD_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
   add_subdirectory(tests)

@@ -3,11 +3,14 @@
 #include "mesh_loader.hpp"
 #include "urdf_to_kdl.hpp"
 
+#include <bcse/framework/data_dir.hpp>
+
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <numbers>
@@ -29,6 +32,29 @@ std::string format_rad(double v) {
 }
 
 bool is_movable(const urdf::Joint& j) { return j.type != urdf::Joint::FIXED; }
+
+// A robot description is small (the OMY-F3M's: 16 kB, 15 links, 14 joints); the maxima keep a
+// wrong or hostile file from taking the loader's time and memory. docs/plugins.md names them.
+constexpr std::uintmax_t kMaxUrdfBytes = 1u << 20;
+constexpr std::size_t kMaxUrdfLinks = 256;
+constexpr std::size_t kMaxUrdfJoints = 256;
+
+// The whole file, if it is a regular file of at most kMaxUrdfBytes (a FIFO or a device is never opened).
+std::string read_urdf(const std::string& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) throw std::runtime_error("URDF '" + path + "' does not exist");
+  if (!std::filesystem::is_regular_file(st)) throw std::runtime_error("URDF '" + path + "' is not a regular file");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || size > kMaxUrdfBytes)
+    throw std::runtime_error("URDF '" + path + "' is " + (ec ? std::string("of unknown size") : std::to_string(size) + " bytes") +
+                             "; a robot model is read only up to " + std::to_string(kMaxUrdfBytes) + " bytes (1 MiB)");
+  std::ifstream in(path, std::ios::binary);
+  std::string xml;
+  xml.resize(static_cast<std::size_t>(size));
+  if (!in.read(xml.data(), static_cast<std::streamsize>(size))) throw std::runtime_error("URDF '" + path + "' could not be read");
+  return xml;
+}
 
 // "package://pkg/rest" and "file://" cannot be resolved without ROS; we accept
 // paths relative to the URDF and absolute paths.
@@ -86,7 +112,8 @@ double rotation_distance(const Pose& a, const Pose& b) {
   return Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
 }
 
-std::string default_robot_urdf() { return std::string(BCSE_ROBOT_MODELS_DIR) + "/bcse_arm.urdf"; }
+// share/bcse/models of the install or the build tree (bcse/framework/data_dir.hpp).
+std::string default_robot_urdf() { return data_file("models/bcse_arm.urdf").string(); }
 
 // ---------------------------------------------------------------- Impl
 
@@ -133,10 +160,14 @@ Pose RobotModel::Impl::chain_pose(const LinkChain& c, const JointVector& q, doub
 std::shared_ptr<const RobotModel> RobotModel::load(const std::string& urdf_path, RobotModelConfig config) {
   auto impl = std::make_unique<Impl>();
   impl->path = urdf_path;
-  if (!std::filesystem::exists(urdf_path)) throw std::runtime_error("URDF '" + urdf_path + "' does not exist");
-  impl->urdf = urdf::parseURDFFile(urdf_path);
+  impl->urdf = urdf::parseURDF(read_urdf(urdf_path));
   if (!impl->urdf) throw std::runtime_error("URDF '" + urdf_path + "' could not be parsed");
   const urdf::ModelInterface& model = *impl->urdf;
+  // Before the tree is walked (recursively) and a chain is built per link.
+  if (model.links_.size() > kMaxUrdfLinks || model.joints_.size() > kMaxUrdfJoints)
+    throw std::runtime_error("URDF '" + urdf_path + "' has " + std::to_string(model.links_.size()) + " links and " +
+                             std::to_string(model.joints_.size()) + " joints; a robot model has at most " +
+                             std::to_string(kMaxUrdfLinks) + " links and " + std::to_string(kMaxUrdfJoints) + " joints");
   impl->name = model.getName();
   impl->tree = detail::urdf_to_kdl_tree(model);
 

@@ -1,8 +1,14 @@
 #include <bcse/robot/collision_checker.hpp>
 #include <bcse/robot/robot_model.hpp>
 
+#include "shared_data.hpp"
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <random>
 
@@ -30,6 +36,7 @@ TEST(RobotModel, OwnUrdfLoadsWithArmGripperAndCamera) {
 }
 
 TEST(RobotModel, SharedRealUrdfLoads) {
+  BCSE_REQUIRE_SHARED(kRealUrdf);
   auto m = RobotModel::load(kRealUrdf);
   EXPECT_EQ(m->dof(), 6u);
   EXPECT_EQ(m->base_link(), "world");
@@ -46,6 +53,7 @@ TEST(RobotModel, SharedRealUrdfLoads) {
 
 // The issue's acceptance test: our URDF reproduces the OMY-F3M's kinematics.
 TEST(RobotModel, SharedFkAgreesWithRealOmyF3m) {
+  BCSE_REQUIRE_SHARED(kRealUrdf);
   auto own = RobotModel::load(default_robot_urdf());
   auto real = RobotModel::load(kRealUrdf);
   std::mt19937 rng(42);
@@ -127,4 +135,48 @@ TEST(RobotModel, BrokenInputsAreRefusedWithReasons) {
   RobotModelConfig c;
   c.flange_link = "no_flange";
   EXPECT_THROW(RobotModel::load(default_robot_urdf(), c), std::runtime_error);
+}
+
+namespace {
+std::string load_error(const std::string& path) {
+  try {
+    RobotModel::load(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "loaded";
+}
+std::filesystem::path temp_urdf(const std::string& name, const std::string& text) {
+  const auto p = std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()) + ".urdf");
+  std::ofstream(p) << text;
+  return p;
+}
+}  // namespace
+
+// The maxima (1 MiB, 256 links, 256 joints) are refused with the file's name
+// before the tree is walked; a FIFO is never opened.
+TEST(RobotModel, OversizedOrHugeOrSpecialUrdfIsRefusedNamingTheFile) {
+  std::string big = "<robot name=\"r\"><link name=\"l0\"/><!--" + std::string(1u << 20, 'x') + "--></robot>";
+  const auto too_big = temp_urdf("bcse-big", big);
+  EXPECT_NE(load_error(too_big).find("URDF '" + too_big.string() + "' is " + std::to_string(big.size()) +
+                                     " bytes; a robot model is read only up to 1048576 bytes (1 MiB)"),
+            std::string::npos)
+      << load_error(too_big);
+
+  std::string chain = "<robot name=\"r\"><link name=\"l0\"/>";
+  for (int i = 1; i < 300; ++i)
+    chain += "<link name=\"l" + std::to_string(i) + "\"/><joint name=\"j" + std::to_string(i) +
+             "\" type=\"fixed\"><parent link=\"l" + std::to_string(i - 1) + "\"/><child link=\"l" + std::to_string(i) +
+             "\"/></joint>";
+  const auto many = temp_urdf("bcse-many-links", chain + "</robot>");
+  EXPECT_NE(load_error(many).find("URDF '" + many.string() +
+                                  "' has 300 links and 299 joints; a robot model has at most 256 links and 256 joints"),
+            std::string::npos)
+      << load_error(many);
+
+  const auto fifo = std::filesystem::temp_directory_path() / ("bcse-fifo-" + std::to_string(::getpid()) + ".urdf");
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  EXPECT_EQ(load_error(fifo), "URDF '" + fifo.string() + "' is not a regular file");
+  for (const auto& p : {too_big, many, fifo}) std::filesystem::remove(p);
 }

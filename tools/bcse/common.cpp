@@ -1,5 +1,7 @@
 #include "common.hpp"
 
+#include "bcse/framework/data_dir.hpp"
+
 #include <charconv>
 #include <cstdint>
 #include <iostream>
@@ -55,14 +57,7 @@ bool parse_overrides(const std::vector<std::string>& sets, std::vector<Override>
   return ok;
 }
 
-fs::path default_pipeline() {
-  std::error_code ec;
-  fs::path exe = fs::read_symlink("/proc/self/exe", ec).parent_path();
-  // Installed: <prefix>/share/bcse/pipelines; build tree: the source folder.
-  for (fs::path p : {exe.parent_path() / "share" / "bcse" / "pipelines" / "main.yaml",
-                     fs::path(BCSE_SOURCE_DIR) / "pipelines" / "main.yaml"})
-    if (fs::exists(p, ec)) return p;
-  return fs::path(BCSE_SOURCE_DIR) / "pipelines" / "main.yaml";
-}
+// Installed: <prefix>/share/bcse/pipelines; build tree: build/share/bcse/pipelines (bcse/framework/data_dir.hpp).
+fs::path default_pipeline() { return data_file("pipelines/main.yaml"); }
 
 }  // namespace bcse::cli

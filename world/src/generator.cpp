@@ -1,6 +1,7 @@
 // Procedural scene generator. A candidate scene is written as YAML, loaded back through the
 // validating loader, played, and kept only if its queries see (or miss) their targets as the
 // kind demands; otherwise the next attempt is drawn.
+#include <bcse/framework/data_dir.hpp>
 #include <bcse/world/ground_truth.hpp>
 #include <bcse/world/outputs.hpp>
 #include <bcse/world/world.hpp>
@@ -450,7 +451,7 @@ std::filesystem::path generate_scene(std::uint64_t seed, SceneKind kind, const s
   std::filesystem::create_directories(out_dir / "meshes");
   const std::filesystem::path mesh = out_dir / "meshes" / "pear.obj";
   if (!std::filesystem::exists(mesh))
-    std::filesystem::copy_file(std::filesystem::path(BCSE_SCENES_DIR) / "meshes" / "pear.obj", mesh);
+    std::filesystem::copy_file(data_file("scenes/meshes/pear.obj"), mesh);  // share/bcse of the install or build tree
   const std::filesystem::path path = out_dir / (std::string(to_string(kind)) + "_" + std::to_string(seed) + ".yaml");
   std::string last_problem;
   for (std::uint64_t attempt = 0; attempt < static_cast<std::uint64_t>(std::max(1, attempts)); ++attempt) {

@@ -2,6 +2,7 @@
 #include "sim_driver.hpp"
 #include "true_geometry_map.hpp"
 
+#include <bcse/framework/data_dir.hpp>
 #include <bcse/world/ground_truth.hpp>
 
 #include <bcse/testing.hpp>
@@ -188,7 +189,7 @@ TEST(RobotSimDriver, DefaultSceneLoadsWithAReachableObservationPose) {
   const JointVector q = d.joints(h.context());
   EXPECT_TRUE(d.arm().checker().check_configuration(q).ok);
   // Against the file itself, not the copy the driver holds: the arm holds the pose as written.
-  const auto file = bcse::world::load_scene(BCSE_DEFAULT_SCENE);
+  const auto file = bcse::world::load_scene(bcse::data_file("scenes/default.yaml"));
   EXPECT_LT(robot::position_distance(d.model().fk_camera(q), file.T_base_camera), 1e-4);
   EXPECT_LT(robot::rotation_distance(d.model().fk_camera(q), file.T_base_camera), 1e-3);
   EXPECT_FALSE(d.history(h.context()).frames.empty());

@@ -1,5 +1,7 @@
 #include "report.hpp"
 
+#include "bcse/framework/data_dir.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -26,11 +28,10 @@ Interval wilson(int k, int n, double z) {
 }
 
 std::string default_plot_script() {
+  // share/bcse/bench_plots.py of the install or the build tree (bcse/framework/data_dir.hpp).
   std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec).parent_path();
-  for (fs::path p : {exe.parent_path() / "share" / "bcse" / "bench_plots.py",
-                     fs::path(BCSE_SOURCE_DIR) / "tools" / "bcse" / "bench" / "bench_plots.py"})
-    if (fs::exists(p, ec)) return p.string();
+  for (const fs::path& d : data_dirs())
+    if (fs::exists(d / "bench_plots.py", ec)) return (d / "bench_plots.py").string();
   return {};
 }
 
