@@ -42,6 +42,27 @@ function(bcse_add_plugin name)
   endif()
 endfunction()
 
+# bcse_discover_tests(<test> [FILTER <negative gtest filter>] LABELS <label>... [PROPERTIES <name> <value>...])
+# gtest_discover_tests with the tests that read ../shared (their names contain
+# "Shared") split off under the extra ctest label `shared`, so that
+# `ctest -L shared` / `-LE shared` select them. FILTER, when given, holds only
+# exclusions ("-A.*:B.*"), as gtest_discover_tests' TEST_FILTER.
+function(bcse_discover_tests test)
+  cmake_parse_arguments(ARG "" "FILTER" "LABELS;PROPERTIES" ${ARGN})
+  if(ARG_FILTER AND NOT ARG_FILTER MATCHES "^-")
+    message(FATAL_ERROR "bcse_discover_tests(${test}): FILTER takes exclusions only (-A.*:B.*)")
+  endif()
+  set(exclude "*Shared*")
+  if(ARG_FILTER)
+    string(SUBSTRING "${ARG_FILTER}" 1 -1 rest)
+    set(exclude "${rest}:*Shared*")
+  endif()
+  gtest_discover_tests(${test} TEST_FILTER "-${exclude}"
+    PROPERTIES LABELS "${ARG_LABELS}" ${ARG_PROPERTIES} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${test} TEST_FILTER "*Shared*${ARG_FILTER}"
+    PROPERTIES LABELS "${ARG_LABELS};shared" ${ARG_PROPERTIES} DISCOVERY_TIMEOUT 60)
+endfunction()
+
 # bcse_add_plugin_test(<test> PLUGIN <name> SOURCES <src>... [LABELS <label>...])
 # A GoogleTest executable that links the plugin's stages statically.
 function(bcse_add_plugin_test test)
@@ -51,5 +72,9 @@ function(bcse_add_plugin_test test)
   endif()
   add_executable(${test} ${ARG_SOURCES})
   target_link_libraries(${test} PRIVATE ${ARG_PLUGIN}_objects ${ARG_LIBRARIES} GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${test} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+  if(TARGET bcse_core AND EXISTS ${PROJECT_SOURCE_DIR}/tests/support)
+    # In the BeyondCSe tree: tests/support/shared_data.hpp and friends.
+    target_include_directories(${test} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  endif()
+  bcse_discover_tests(${test} LABELS ${ARG_LABELS})
 endfunction()

@@ -17,6 +17,17 @@ stamp "build (build/)"
 # Line tables only (-g1): CI needs located traces, not full debug info, and -g1 compiles faster.
 bash tools/build.sh build -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
 
+# Tests that read ../shared carry the label `shared`. In CI (CI=true) missing data
+# fails them; on a clone without it they skip, and this one line names them all.
+if [[ ! -d "$root/../shared" ]]; then
+  shared_tests=$(ctest --test-dir build -N -L shared | sed -n 's/^ *Test *#[0-9]*: //p' | paste -sd ' ')
+  if [[ "${CI:-}" == "true" ]]; then
+    stamp "ERROR: $root/../shared not found; CI fails these tests (label shared): ${shared_tests:-none}"
+  else
+    stamp "WARNING: $root/../shared not found; these tests (label shared) are skipped: ${shared_tests:-none}"
+  fi
+fi
+
 stamp "sanitizer build (build-asan/)"
 bash tools/build.sh build-asan -DBCSE_SANITIZE=ON -DBCSE_BUILD_BENCHMARKS=OFF
 stamp "sanitizer tests"

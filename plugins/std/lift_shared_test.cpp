@@ -2,6 +2,7 @@
 // round trip with the recorded pose, and real depth holes lifted from valid
 // neighbours.
 #include "stages.hpp"
+#include "shared_data.hpp"
 
 #include <bcse/testing.hpp>
 
@@ -47,7 +48,7 @@ RgbdFrame load_frame(int index) {
 }  // namespace
 
 TEST(StdLiftShared, PixelTo3DToPixelRoundTripsOnRealFrames) {
-  if (!fs::exists(data_dir())) GTEST_SKIP() << data_dir() << " not found";
+  BCSE_REQUIRE_SHARED(data_dir());
   auto h = bcse::testing::StageHarness::of<std_stages::Lift>();
   int checked = 0, holes = 0;
   for (int index : {150, 175, 199}) {
@@ -80,7 +81,7 @@ TEST(StdLiftShared, PixelTo3DToPixelRoundTripsOnRealFrames) {
 }
 
 TEST(StdLiftShared, ARealDepthHoleIsLiftedFromValidNeighbours) {
-  if (!fs::exists(data_dir())) GTEST_SKIP() << data_dir() << " not found";
+  BCSE_REQUIRE_SHARED(data_dir());
   const RgbdFrame f = load_frame(150);
   auto h = bcse::testing::StageHarness::of<std_stages::Lift>({{"window", "0"}, {"max_radius", "8"}});
   auto strict = bcse::testing::StageHarness::of<std_stages::Lift>({{"window", "0"}, {"max_radius", "0"}});

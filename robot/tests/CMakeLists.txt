@@ -5,7 +5,8 @@ function(bcse_robot_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE bcse_robot GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ${BCSE_ROBOT_TEST_DEFS})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  bcse_discover_tests(${name} LABELS ${label})  # *Shared* tests also get the label `shared`
 endfunction()
 
 bcse_robot_test(test_robot_model unit test_robot_model.cpp)

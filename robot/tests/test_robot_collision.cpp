@@ -1,3 +1,4 @@
+#include "shared_data.hpp"
 #include "test_scene_fixtures.hpp"
 
 #include <bcse/robot/collision_checker.hpp>
@@ -149,6 +150,7 @@ TEST(RobotCollision, VoxelAndMeshObstacles) {
 }
 
 TEST(RobotCollision, SharedRealUrdfChecks) {
+  BCSE_REQUIRE_SHARED(std::string(BCSE_SHARED_DIR) + "/robots/omy_f3m/omy_f3m.urdf");
   auto real = RobotModel::load(std::string(BCSE_SHARED_DIR) + "/robots/omy_f3m/omy_f3m.urdf");
   CollisionChecker c(real);
   // Open gripper (RH-P12-RN: joint 0): nothing collides at the zero pose; the

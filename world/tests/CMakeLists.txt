@@ -18,10 +18,11 @@ add_executable(world_tests
   test_large_mesh.cpp)
 target_link_libraries(world_tests PRIVATE bcse_world GTest::gtest_main)
 target_compile_definitions(world_tests PRIVATE ${BCSE_WORLD_TEST_DEFS})
+target_include_directories(world_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 # History.* renders whole event histories with the sensor model (about 2 minutes
 # each under the sanitizers), the 1M-triangle scene takes 4-5 s and 380 MB here (more
 # under them): slow, so they run in the main build only.
-gtest_discover_tests(world_tests TEST_FILTER "-History.*:LargeMesh.Million*" PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+bcse_discover_tests(world_tests FILTER "-History.*:LargeMesh.Million*" LABELS unit)  # *Shared*: also `shared`
 gtest_discover_tests(world_tests TEST_FILTER "History.*:LargeMesh.Million*" PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
 
 # The generator plays candidate scenes (without rendering the video): 10-20 s

@@ -2,6 +2,7 @@
 // the next consistently with the poses.
 #include <bcse/world/replay.hpp>
 
+#include "shared_data.hpp"
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -60,6 +61,7 @@ Consistency consistency(const bcse::RgbdFrame& a, const bcse::RgbdFrame& b, cons
 }  // namespace
 
 TEST(ReplayShared, FiftyFramesLoadWithPosesAndIntrinsics) {
+  BCSE_REQUIRE_SHARED(kDir);
   const auto& r = recording();
   ASSERT_EQ(r.video.frames.size(), 50u);
   EXPECT_EQ(r.frame_names.front(), "frame-000150");
@@ -81,6 +83,7 @@ TEST(ReplayShared, FiftyFramesLoadWithPosesAndIntrinsics) {
 }
 
 TEST(ReplayShared, LiftedDepthReprojectsConsistentlyIntoTheNextFrame) {
+  BCSE_REQUIRE_SHARED(kDir);
   const auto& r = recording();
   double worst_median = 0, worst_fraction = 1;
   for (std::size_t i = 0; i + 1 < r.video.frames.size(); ++i) {
@@ -96,6 +99,7 @@ TEST(ReplayShared, LiftedDepthReprojectsConsistentlyIntoTheNextFrame) {
 }
 
 TEST(ReplayShared, AWrongPoseIsDetectedAsInconsistent) {
+  BCSE_REQUIRE_SHARED(kDir);
   // The same check with frame 30's pose for frame 1 must fail, so the check above can fail.
   const auto& r = recording();
   const auto& a = *r.video.frames[0];

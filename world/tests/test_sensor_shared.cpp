@@ -4,6 +4,7 @@
 // the invalid share, the holes on surfaces away from depth edges, the share of invalid pixels in
 // bands at depth edges, and how many depth edges carry such a band.
 #include "depth_stats.hpp"
+#include "shared_data.hpp"
 
 #include <bcse/world/image_io.hpp>
 #include <bcse/world/world.hpp>
@@ -81,7 +82,7 @@ Mean simulated() {
 }  // namespace
 
 TEST(SensorModelShared, HolesFallWhereTheyFallInTheRealFrames) {
-  ASSERT_TRUE(std::filesystem::exists(kDir)) << kDir;
+  BCSE_REQUIRE_SHARED(kDir);
   const Mean real = real_frames(), sim = simulated();
   std::cout << "real: " << real << "\nsim:  " << sim << "\n";
   // What the real frames show (measured: see world/README.md, "Sensor model").

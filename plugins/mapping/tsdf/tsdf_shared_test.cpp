@@ -3,6 +3,7 @@
 #include "../common/nearest.hpp"
 #include "../common/ply.hpp"
 #include "../common/seven_scenes.hpp"
+#include "shared_data.hpp"
 #include "tsdf_map.hpp"
 
 #include <gtest/gtest.h>
@@ -41,7 +42,7 @@ const Fused& fused() {
 }  // namespace
 
 TEST(TsdfShared, SurfaceOfFiftyRealFramesMatchesOpen3dWithinOneVoxel) {
-  ASSERT_TRUE(std::filesystem::exists(kData)) << kData << " is missing";
+  BCSE_REQUIRE_SHARED(kData);
   const auto& f = fused();
   const OrientedBox3 box = f.map->bounds();
   std::vector<Vec3> ours = f.map->surface().points, ref;
@@ -60,7 +61,7 @@ TEST(TsdfShared, SurfaceOfFiftyRealFramesMatchesOpen3dWithinOneVoxel) {
 }
 
 TEST(TsdfShared, RayCastDepthMatchesTheSensorWithinOneCentimetre) {
-  ASSERT_TRUE(std::filesystem::exists(kData)) << kData << " is missing";
+  BCSE_REQUIRE_SHARED(kData);
   const auto& f = fused();
   for (std::size_t idx : {0u, 25u, 49u}) {
     const RgbdFrame& fr = f.frames[idx];

@@ -1,5 +1,6 @@
 // The replay driver serves a recording through the driver ops and refuses to move.
 #include "replay_driver.hpp"
+#include "shared_data.hpp"
 
 #include <bcse/testing.hpp>
 #include <bcse/world/image_io.hpp>
@@ -84,6 +85,7 @@ TEST(ReplayDriver, ABadFolderIsAClearError) {
 
 TEST(ReplayDriverShared, ServesTheFiftyRealFrames) {
   const std::string dir = std::string(BCSE_SHARED_DIR) + "/data/rgbd-7scenes-50";
+  BCSE_REQUIRE_SHARED(dir);
   auto h = bcse::testing::StageHarness::of<ReplayRobotDriver>({{"recording", dir}, {"instruction", "the chair"}});
   auto& d = static_cast<ReplayRobotDriver&>(h.stage());
   const auto eps = d.episodes("", h.context());

@@ -2,6 +2,7 @@
 // the TAP-Vid scores against the world's true tracks (tracker.oracle) on a
 // simulated history, and the forward-backward error on real 7-Scenes frames.
 #include "lk_tracker.hpp"
+#include "shared_data.hpp"
 #include "tapvid.hpp"
 
 #include <bcse/framework/loader.hpp>
@@ -178,7 +179,7 @@ TEST(TapVid, ScoresFollowTheDefinitions) {
 // 7-Scenes colour and depth are not registered: tracking uses colour alone.
 TEST(TrackerLkShared, ForwardBackwardErrorOverTenRealFramesIsUnderAPixel) {
   const fs::path dir = shared_dir() / "data" / "rgbd-7scenes-50";
-  if (!fs::exists(dir)) GTEST_SKIP() << dir << " not found";
+  BCSE_REQUIRE_SHARED(dir);
   Video v;
   for (int i = 150; i <= 160; ++i) {
     char name[64];
