@@ -62,7 +62,7 @@ StageSpec SimRobotDriver::spec() {
                      "(an unexpected contact stops the arm), Bullet grasp execution",
       .params = {
           param_path("scene", "", "scene file or folder of scene files; empty: the built-in default scene"),
-          param_path("urdf", "", "robot URDF; empty: the project's arm (robot/models/bcse_arm.urdf)"),
+          param_path("urdf", "", "robot URDF (a 6-DoF arm); empty: the project's arm (share/bcse/models/bcse_arm.urdf)"),
           // Six values, checked at validate: this driver drives 6-DoF arms (configure refuses another URDF).
           param_list_fixed("home", {0.0, -0.6, 1.6, -1.0, 1.5708, 0.0},
                            "IK seed for the scene's observation pose: one value per arm joint (6)"),
