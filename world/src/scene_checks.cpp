@@ -39,11 +39,11 @@ Eigen::AlignedBox3d solid_bounds(const Solid& s, const Pose& T) {
   return out;
 }
 
-std::vector<Eigen::AlignedBox3d> body_solids(const Body& b) {
+std::vector<Eigen::AlignedBox3d> body_solids(const Body& b, const Pose& T) {
   std::vector<Eigen::AlignedBox3d> out;
   for (const auto& part : b.parts)
     for (const auto& p : part.primitives)
-      for (const Solid& s : solids(p)) out.push_back(solid_bounds(s, b.pose));
+      for (const Solid& s : solids(p)) out.push_back(solid_bounds(s, T));
   return out;
 }
 
@@ -64,6 +64,48 @@ std::optional<Opening> opening(const Body& b) {
   return std::nullopt;
 }
 
+// The loader's rule for a body written without z (World: in file order, each dropped onto the
+// lowest surface under its footprint point that leaves room for its height), on the bounds of
+// the other bodies' solids where they stand at that moment.
+double free_support(const std::vector<std::vector<Eigen::AlignedBox3d>>& at, std::size_t self, const Eigen::Vector2d& p,
+                    double clearance_h) {
+  std::vector<double> up{0.0}, down;  // the table top is always a candidate
+  for (std::size_t j = 0; j < at.size(); ++j) {
+    if (j == self) continue;
+    for (const auto& s : at[j])
+      if (p.x() >= s.min().x() && p.x() <= s.max().x() && p.y() >= s.min().y() && p.y() <= s.max().y()) {
+        up.push_back(s.max().z());
+        down.push_back(s.min().z());
+      }
+  }
+  std::sort(up.begin(), up.end());
+  for (double u : up) {
+    if (u < -0.003) continue;
+    bool fits = true;
+    for (double d : down)
+      if (d > u - 0.003 && d < u + clearance_h) fits = false;
+    if (fits) return u;
+  }
+  return up.back();
+}
+
+// Where the loader puts body i (written without z): its pose at x, y with the resting height.
+Pose resting_pose(const Body& b, std::size_t i, const std::vector<std::vector<Eigen::AlignedBox3d>>& at) {
+  Pose T = b.pose;
+  T.translation().z() = 0;
+  Eigen::AlignedBox3d box;
+  const Eigen::AlignedBox3d local = b.local_bounds();
+  for (int k = 0; k < 8; ++k) box.extend(T * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
+  const Eigen::Vector2d c = box.center().head<2>();
+  const Eigen::Vector2d h = 0.45 * (box.max() - box.min()).head<2>();  // just inside the corners
+  const double height = box.max().z() - box.min().z();
+  double z = free_support(at, i, c, height + 0.005);
+  for (int sx : {-1, 1})
+    for (int sy : {-1, 1}) z = std::max(z, free_support(at, i, c + Eigen::Vector2d(sx * h.x(), sy * h.y()), height + 0.005));
+  T.translation().z() = z - box.min().z() + (b.kind == BodyKind::Object ? 0.002 : 0.0);
+  return T;
+}
+
 }  // namespace
 
 std::vector<ScenePlacementProblem> placement_problems(const Scene& scene) {
@@ -73,11 +115,16 @@ std::vector<ScenePlacementProblem> placement_problems(const Scene& scene) {
   const Body& table = scene.bodies[ti];
   const Eigen::AlignedBox3d top = table.local_bounds().transformed(table.pose);
   std::vector<std::vector<Eigen::AlignedBox3d>> solids_of(scene.bodies.size());
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i)
+    if (scene.bodies[i].kind != BodyKind::Table) solids_of[i] = body_solids(scene.bodies[i], scene.bodies[i].pose);
+  // Bodies without z where the loader rests them, so that they are checked like the others.
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i)
+    if (scene.bodies[i].kind != BodyKind::Table && scene.bodies[i].rest_on_support && !scene.bodies[i].parts.empty())
+      solids_of[i] = body_solids(scene.bodies[i], resting_pose(scene.bodies[i], i, solids_of));
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     const Body& b = scene.bodies[i];
     if (b.kind == BodyKind::Table || b.parts.empty()) continue;
     const std::string ctx = std::string(b.kind == BodyKind::Object ? "object" : "occluder") + " '" + b.name + "'";
-    solids_of[i] = body_solids(b);
     Eigen::AlignedBox3d all;
     for (const auto& s : solids_of[i]) all.extend(s);
     const Eigen::Vector2d c = all.center().head<2>();
@@ -96,10 +143,10 @@ std::vector<ScenePlacementProblem> placement_problems(const Scene& scene) {
   }
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     const Body& a = scene.bodies[i];
-    if (a.rest_on_support || solids_of[i].empty()) continue;
+    if (solids_of[i].empty()) continue;
     for (std::size_t j = i + 1; j < scene.bodies.size(); ++j) {
       const Body& b = scene.bodies[j];
-      if (b.rest_on_support || solids_of[j].empty()) continue;
+      if (solids_of[j].empty()) continue;
       double depth = 0;
       for (const auto& sa : solids_of[i])
         for (const auto& sb : solids_of[j]) {
@@ -112,8 +159,10 @@ std::vector<ScenePlacementProblem> placement_problems(const Scene& scene) {
       if (depth > kMaxInterpenetration) {
         const Body& later = a.where.line > b.where.line ? a : b;
         const Body& other = &later == &a ? b : a;
-        out.push_back({later.where, "'" + later.name + "' is inside '" + other.name + "' by " + cm(depth),
-                       "expected bodies apart or touching (containment in a basket, cup or shelf is fine)"});
+        const bool rests = later.rest_on_support || other.rest_on_support;
+        out.push_back({later.where, "'" + later.name + "' is inside '" + other.name + "' by " + cm(depth) + (rests ? " at rest" : ""),
+                       std::string("expected bodies apart or touching (containment in a basket, cup or shelf is fine)") +
+                           (rests ? "; without z, a body rests on the lowest free surface under its centre and corners" : "")});
       }
     }
   }

@@ -21,11 +21,12 @@ struct ScenePlacementProblem {
 constexpr double kMaxInterpenetration = 0.005;
 
 /// Bodies off the table top (their centre outside it), bodies written with a z
-/// that puts them under the table top, and pairs of bodies written with z whose
-/// collision solids (world::solids: a cup's staves, a basket's boards, a shelf's
-/// boards) are inside each other. Containment is allowed because the solids of a
-/// basket, cover or shelf leave their inside free. Bodies without z rest on what
-/// is below them and are not checked against others.
+/// that puts them under the table top, and pairs of bodies whose collision solids
+/// (world::solids: a cup's staves, a basket's boards, a shelf's boards) are inside
+/// each other. Containment is allowed because the solids of a basket, cover or
+/// shelf leave their inside free. A body written without z is checked where the
+/// loader rests it: World's rule (file order, lowest free surface under its centre
+/// and corners) applied to the bounds of the other bodies' solids.
 std::vector<ScenePlacementProblem> placement_problems(const Scene& scene);
 
 /// Events whose objects cannot fit: put_into an opening narrower than the object,
