@@ -59,8 +59,14 @@ function(bcse_discover_tests test)
   endif()
   gtest_discover_tests(${test} TEST_FILTER "-${exclude}"
     PROPERTIES LABELS "${ARG_LABELS}" ${ARG_PROPERTIES} DISCOVERY_TIMEOUT 60)
-  gtest_discover_tests(${test} TEST_FILTER "*Shared*${ARG_FILTER}"
-    PROPERTIES LABELS "${ARG_LABELS};shared" ${ARG_PROPERTIES} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${test} TEST_FILTER "*Shared*${ARG_FILTER}" TEST_LIST ${test}_shared_tests
+    PROPERTIES LABELS "${ARG_LABELS}" ${ARG_PROPERTIES} DISCOVERY_TIMEOUT 60)
+  # gtest_discover_tests (POST_BUILD) passes each property as one word, so a second
+  # label is lost: ctest reads this after the discovered list and sets both.
+  set(script ${CMAKE_CURRENT_BINARY_DIR}/${test}_shared_labels.cmake)
+  file(WRITE ${script} "if(${test}_shared_tests)\n  set_tests_properties(\${${test}_shared_tests} "
+                       "PROPERTIES LABELS \"${ARG_LABELS};shared\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${script})
 endfunction()
 
 # bcse_add_plugin_test(<test> PLUGIN <name> SOURCES <src>... [LABELS <label>...])

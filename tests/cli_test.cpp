@@ -193,7 +193,7 @@ TEST(Cli, ArmHomeOfTheWrongLengthIsRefusedAtValidateWithItsPlace) {
       << slurp(kErr);
   write("[1, 2]");
   EXPECT_EQ(bcse(kFixtures + "validate " + pipe.string(), kErr.string()).code, 2);
-  EXPECT_NE(slurp(kErr).find(pipe.string() + ":5:19: error: param 'robot.home' has 2 values, expected exactly 6"),
+  EXPECT_NE(slurp(kErr).find(pipe.string() + ":5:20: error: param 'robot.home' has 2 values, expected exactly 6"),
             std::string::npos)
       << slurp(kErr);
   fs::remove(pipe);

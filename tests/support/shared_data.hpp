@@ -21,9 +21,9 @@ inline bool in_ci() {
 
 }  // namespace bcse_test
 
-#define BCSE_REQUIRE_SHARED(path)                                                                             \
+#define BCSE_REQUIRE_SHARED(where)                                                                            \
   do {                                                                                                        \
-    const std::filesystem::path bcse_shared_path_(path);                                                      \
+    const std::filesystem::path bcse_shared_path_ = std::filesystem::path(where);                             \
     if (!std::filesystem::exists(bcse_shared_path_)) {                                                        \
       if (::bcse_test::in_ci()) FAIL() << "CI has no shared data at " << bcse_shared_path_;                  \
       GTEST_SKIP() << "needs the shared data at " << bcse_shared_path_ << " (../shared beside the clone)";   \

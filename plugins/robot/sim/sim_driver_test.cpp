@@ -9,9 +9,14 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <numbers>
+#include <sstream>
 
 using namespace bcse;
 using bcse::robot_sim::SimRobotDriver;
@@ -400,4 +405,28 @@ TEST(RobotSimDriver, HeldObjectWithoutAMapIsABoxFromTheOpening) {
       d.grasp(top_down({T.translation().x(), T.translation().y(), 0.04}, 0.08, yaw), nullptr, h.context());
   ASSERT_TRUE(r.lifted) << r.reason;
   EXPECT_EQ(d.arm().checker().attached_names(), std::vector<std::string>{"held object"});
+}
+
+// `home` is declared (and checked at validate) with the 6 values of a 6-DoF arm: a URDF
+// whose arm has another number of joints is refused at configure, naming the file.
+TEST(RobotSimDriver, AnArmOfAnotherJointCountIsRefusedAtConfigure) {
+  std::ifstream in(bcse::data_file("models/bcse_arm.urdf"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string urdf = ss.str();
+  const std::string joint6 = "<joint name=\"joint6\" type=\"revolute\">";
+  ASSERT_NE(urdf.find(joint6), std::string::npos);
+  urdf.replace(urdf.find(joint6), joint6.size(), "<joint name=\"joint6\" type=\"fixed\">");
+  const auto file = std::filesystem::temp_directory_path() / ("bcse-five-dof-" + std::to_string(::getpid()) + ".urdf");
+  std::ofstream(file) << urdf;
+  try {
+    make_driver(kScene, {{"urdf", file.string()}});
+    ADD_FAILURE() << "a 5-DoF arm was configured";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("URDF '" + file.string() +
+                                         "' has an arm of 5 joints, but robot_driver.sim drives 6-DoF arms"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(file);
 }
