@@ -55,6 +55,8 @@ stages:
     plugin: viz.belief_topdown
   true_box:
     plugin: metric.target_box          # evaluation only: the true box drawn into eval_*.png
+  belief_mass:
+    plugin: metric.belief_mass         # evaluation only: b_t's mass in the true box, step by step
   no_point:
     plugin: std.text
     params: {text: "no valid depth at the pointed pixel"}
@@ -182,6 +184,8 @@ program:
         out: {track: track, recovered: recovered, from_frame: from_frame}
       - call: belief.init               # belief b_0
         in: {track: track}
+      - call: belief_mass.track         # evaluation: mass of b_0 in the true box
+        out: {mass: target_mass, rising: mass_rising}
       - call: true_box.get              # evaluation only: drawn into eval_*.png
         out: {box: true_box}
       - set: {success: false, stop: false}
@@ -237,7 +241,9 @@ program:
                       - set: {missed: true}
                       - call: belief.update     # Eq. 6 in place
                         in: {frame: frame, missed: missed}
+                      - call: belief_mass.track # evaluation: did the update move mass to the truth?
+                        out: {mass: target_mass, rising: mass_rising}
 result:
   success: success
   cause: reason
-  record: [target, cue, visible, views, localized, collision, success, reason]
+  record: [target, cue, visible, views, localized, collision, success, reason, target_mass, mass_rising]

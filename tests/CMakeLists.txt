@@ -50,6 +50,23 @@ if(TARGET bcse AND TARGET bcse_robot_sim)
     BCSE_PROJECT_PIPELINES="${PROJECT_SOURCE_DIR}/pipelines" BCSE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
   gtest_discover_tests(main_job_slow_test PROPERTIES LABELS slow TIMEOUT 900 DISCOVERY_TIMEOUT 60)
 endif()
+# The method's search through the CLI on a hidden-target scene, with each map backend (label slow).
+if(TARGET bcse AND TARGET bcse_robot_sim AND TARGET bcse_mapping_octomap)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_executable(method_search_slow_test method_search_test.cpp)
+  target_link_libraries(method_search_slow_test PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+  foreach(p bcse_robot_sim bcse_std bcse_reasoner_oracle bcse_metric bcse_grasp_topdown bcse_grasp_antipodal
+          bcse_mapping_tsdf bcse_mapping_octomap bcse_belief_volumetric bcse_view_generator_spherical
+          bcse_view_scorer_belief_visibility bcse_viz_belief_topdown bcse_tracker_lk bcse_video bcse_truth_history)
+    if(TARGET ${p})
+      add_dependencies(method_search_slow_test ${p})
+    endif()
+  endforeach()
+  add_dependencies(method_search_slow_test bcse)
+  target_compile_definitions(method_search_slow_test PRIVATE BCSE_BIN="${CMAKE_BINARY_DIR}/bin/bcse"
+    BCSE_PROJECT_PIPELINES="${PROJECT_SOURCE_DIR}/pipelines" BCSE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+  gtest_discover_tests(method_search_slow_test PROPERTIES LABELS slow TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+endif()
 # A 1M-triangle mesh in a scene, one episode of examples/past_sighting.yaml through the CLI.
 if(TARGET bcse AND TARGET bcse_robot_sim AND TARGET bcse_reasoner_oracle AND TARGET bcse_world)
   find_package(nlohmann_json 3 REQUIRED)

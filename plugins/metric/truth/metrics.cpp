@@ -1,6 +1,7 @@
 #include "metrics.hpp"
 
 #include <bcse/ground_truth.hpp>
+#include <bcse/roles/belief.hpp>
 
 #include <stdexcept>
 
@@ -58,9 +59,36 @@ void GraspSuccess::run(std::string_view, Io& io, Context& ctx) {
   io.out("collided", gt->collided());
 }
 
+StageSpec BeliefMass::spec() {
+  return {.type = "metric.belief_mass",
+          .description = "belief mass inside the target's true box, and whether it rose at every step of the episode",
+          .params = {},
+          .ops = {{"track", "measure b_t after b_0 or an update",
+                   {in_port("belief", "Belief", "b_t"),
+                    out_port("mass", "double", "mass of b_t inside the target's true box"),
+                    out_port("rising", "bool",
+                             "every call this episode after the first found more mass than the call before it")}}}};
+}
+
+void BeliefMass::reset(const EpisodeSpec&, Context&) {
+  last_ = -1;
+  rising_ = true;
+}
+
+void BeliefMass::run(std::string_view, Io& io, Context& ctx) {
+  const GroundTruth* gt = ctx.ground_truth();
+  if (!gt) throw std::runtime_error("metric.belief_mass needs the episode's ground truth (a simulated scene)");
+  const double mass = io.in<Belief>("belief").mass_in(gt->target_box());
+  if (last_ >= 0 && !(mass > last_)) rising_ = false;
+  last_ = mass;
+  io.out("mass", mass);
+  io.out("rising", rising_);
+}
+
 static void register_stages(Registrar& r) {
   r.add<Localization>(Localization::spec());
   r.add<GraspSuccess>(GraspSuccess::spec());
+  r.add<BeliefMass>(BeliefMass::spec());
 }
 
 }  // namespace bcse::metric

@@ -28,4 +28,18 @@ class GraspSuccess : public Stage {
   static bool matches(const std::string& target, const std::string& grasped);
 };
 
+/// Belief mass inside the target's true box, step by step (evaluation of the
+/// search, never input to it): whether every observation folded into b_t so far
+/// moved mass towards the truth.
+class BeliefMass : public Stage {
+ public:
+  static StageSpec spec();
+  void reset(const EpisodeSpec& episode, Context& ctx) override;
+  void run(std::string_view op, Io& io, Context& ctx) override;
+
+ private:
+  double last_ = -1;   ///< mass at the previous call this episode, -1 before the first
+  bool rising_ = true;
+};
+
 }  // namespace bcse::metric

@@ -1,6 +1,7 @@
 #include "metrics.hpp"
 
 #include <bcse/ground_truth.hpp>
+#include <bcse/roles/belief.hpp>
 #include <bcse/testing.hpp>
 #include <gtest/gtest.h>
 
@@ -68,4 +69,29 @@ TEST(GraspMetric, TheTargetOrItsRequestedPartMustBeLifted) {
   auto out = h.run("check", {{"lifted", Value::make(true)}});
   EXPECT_FALSE(out.at("success").as<bool>());
   EXPECT_EQ(out.at("grasped").as<std::string>(), "pear");
+}
+
+TEST(BeliefMassMetric, MassInTheTrueBoxAndWhetherItRoseAtEveryStep) {
+  OneBox gt;  // the box around (0.5, 0, 0.1)
+  auto h = bcse::testing::StageHarness::of<metric::BeliefMass>();
+  h.set_ground_truth(&gt);
+  VoxelLattice L;
+  L.origin = Vec3(0.495, -0.005, 0.095);  // cell 0's centre is the box centre, cell 9's 9 cm off it
+  L.voxel = 0.01;
+  L.nx = 10, L.ny = 1, L.nz = 1;
+  const auto step = [&](double inside, double outside) {
+    return h.run("track", {{"belief", Value::make(make_belief(L, {0, 9}, {inside, outside}, {}))}});
+  };
+  auto out = step(1, 1);
+  EXPECT_DOUBLE_EQ(out.at("mass").as<double>(), 0.5);
+  EXPECT_TRUE(out.at("rising").as<bool>());  // nothing to compare the first with
+  EXPECT_TRUE(step(3, 1).at("rising").as<bool>());
+  out = step(2, 1);  // 0.75 -> 0.667
+  EXPECT_NEAR(out.at("mass").as<double>(), 2.0 / 3.0, 1e-12);
+  EXPECT_FALSE(out.at("rising").as<bool>());
+  EXPECT_FALSE(step(5, 1).at("rising").as<bool>());  // once fallen, the episode's answer stays
+  h.reset();
+  step(1, 1);
+  EXPECT_TRUE(step(1.5, 1).at("rising").as<bool>());
+  EXPECT_FALSE(step(1.5, 1).at("rising").as<bool>());  // equal is not a rise
 }
