@@ -2,17 +2,22 @@
 # grasping). Given the target's ground-truth 3D box (through the ground-truth
 # door), 16 views on a half sphere around it (view_generator.target_sphere),
 # ranked by the rear-side information gain through the TSDF
-# (view_scorer.breyer_ig, which drops views gaining under 10 voxels: the search
-# stops when none is left). No belief, no event history. The same reasoner and
+# (view_scorer.breyer_ig); the search stops when the best view gains under
+# min_gain = 10 voxels. No belief, no event history. The same reasoner and
 # grasp stack as the method, the same view budget (the view_budget param).
-# Breyer et al.'s code applies the 10-voxel stop only after 12 views, like its
-# 80-view limit counted in 4 Hz frames along a continuous path; here views are
-# discrete and share the budget of 8, so the stop applies from the first view.
+# Breyer et al.'s code applies the 10-voxel stop only once its window of T = 10
+# views is filled, of an 80-view limit, both counted in 4 Hz frames along a
+# continuous path. Here views are discrete and share the budget of 8: the same
+# eighth of the budget is gain_window = 1, so the first view is always taken
+# (on a hidden target the box holds no observed surface yet, every gain is 0,
+# and a stop from the start would never look) and the stop applies from then on.
 bcse: 1
 name: breyer
 description: Breyer et al. 2022 next-best-view search given the true target box (target_sphere + breyer_ig), same grasp stack.
 params:
   view_budget: 8
+  min_gain: 10                          # Breyer et al.'s stop: the best view gains fewer voxels
+  gain_window: 1                        # views taken before the stop applies
 stages:
   robot:
     plugin: robot_driver.sim
@@ -36,7 +41,6 @@ stages:
     plugin: view_generator.target_sphere
   scorer:
     plugin: view_scorer.breyer_ig
-    params: {min_gain: 10}
   true_box:
     plugin: truth.target_box
   no_point:
@@ -111,9 +115,9 @@ program:
               - call: no_view.get
                 out: {value: reason}
             else:
-              - call: scorer.score      # ranked, best, none (no view gains 10 voxels)
+              - call: scorer.score      # ranked, best, best_score (its gain in voxels)
                 in: {views: candidates, frame: initial, box: true_box}
-              - if: none
+              - if: none or (views >= gain_window and best_score < min_gain)
                 then:
                   - set: {stop: true}
                   - call: low_gain.get
