@@ -139,7 +139,9 @@ subprograms:
       # the antipodal sub-program plans on the map. Execution still stops on contact.
       - call: robot.grasp               # lifted, reason, collision
         in: {grasps: grasps}
-      - call: grasp_metric.check        # success, grasped
+      - call: grasp_metric.check    # success, grasped; cause: what was lifted instead of the target
+        in: {reason: reason}
+        out: {cause: reason}
 program:
   - set: {views: 0, collision: false, localized: false}
   - call: robot.history                 # video, initial

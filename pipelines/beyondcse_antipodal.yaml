@@ -37,7 +37,9 @@ subprograms:
               - set: {grasp_done: true}
               - call: robot.grasp         # lifted, reason, collision
                 in: {grasps: plan, map: map}
-              - call: grasp_metric.check  # success, grasped
+              - call: grasp_metric.check    # success, grasped; cause: what was lifted instead of the target
+                in: {reason: reason}
+                out: {cause: reason}
             else:
               - if: refine
                 then:

@@ -91,7 +91,9 @@ program:
         then:
           - call: grasps.propose
           - call: robot.grasp           # lifted, reason, collision
-          - call: grasp_metric.check    # success, grasped
+          - call: grasp_metric.check    # success, grasped; cause: what was lifted instead of the target
+            in: {reason: reason}
+            out: {cause: reason}
         else:
           - set: {success: false}
           - call: no_point.get
@@ -150,6 +152,8 @@ program:
                               - call: grasps.propose
                               - call: robot.grasp
                               - call: grasp_metric.check
+                                in: {reason: reason}
+                                out: {cause: reason}
                             else:
                               - call: no_point.get
                                 out: {value: reason}

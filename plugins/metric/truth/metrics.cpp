@@ -37,10 +37,13 @@ StageSpec GraspSuccess::spec() {
           .params = {},
           .ops = {{"check", "score the episode's grasp",
                    {in_port("lifted", "bool", "the driver held and lifted something"),
+                    in_port("reason", "string", "the driver's account of the grasp", true),
                     out_port("success", "bool", "the target was lifted"),
                     out_port("grasped", "string", "what was lifted (\"object\" or \"object.part\"), empty if nothing"),
                     out_port("collided", "string",
-                             "what an unexpected contact of the arm hit this episode (\"link5 with wall\"), empty if nothing")}}}};
+                             "what an unexpected contact of the arm hit this episode (\"link5 with wall\"), empty if nothing"),
+                    out_port("cause", "string",
+                             "what a failure means for the user: what was lifted instead of the target, else `reason`")}}}};
 }
 
 bool GraspSuccess::matches(const std::string& target, const std::string& grasped) {
@@ -54,9 +57,14 @@ void GraspSuccess::run(std::string_view, Io& io, Context& ctx) {
   const GroundTruth* gt = ctx.ground_truth();
   if (!gt) throw std::runtime_error("metric.grasp needs the episode's ground truth (a simulated scene)");
   const std::string grasped = io.in<bool>("lifted") ? gt->grasped() : std::string();
-  io.out("success", matches(gt->target(), grasped));
+  const bool success = matches(gt->target(), grasped);
+  const std::string* reason = io.in_opt<std::string>("reason");
+  io.out("success", success);
   io.out("grasped", grasped);
   io.out("collided", gt->collided());
+  // The driver only knows something rose; the metric knows what.
+  io.out("cause", !success && !grasped.empty() ? "lifted " + grasped + ", not the target " + gt->target()
+                                              : reason ? *reason : std::string());
 }
 
 StageSpec BeliefMass::spec() {

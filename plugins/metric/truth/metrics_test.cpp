@@ -69,6 +69,16 @@ TEST(GraspMetric, TheTargetOrItsRequestedPartMustBeLifted) {
   auto out = h.run("check", {{"lifted", Value::make(true)}});
   EXPECT_FALSE(out.at("success").as<bool>());
   EXPECT_EQ(out.at("grasped").as<std::string>(), "pear");
+  EXPECT_EQ(out.at("cause").as<std::string>(), "lifted pear, not the target cup");
+  // Otherwise the driver's account stands.
+  const auto held = [&](bool lifted) {
+    return h.run("check", {{"lifted", Value::make(lifted)}, {"reason", Value::make(std::string("the driver's words"))}})
+        .at("cause")
+        .as<std::string>();
+  };
+  EXPECT_EQ(held(false), "the driver's words");
+  gt.grasped_ = "cup";
+  EXPECT_EQ(held(true), "the driver's words");
 }
 
 TEST(BeliefMassMetric, MassInTheTrueBoxAndWhetherItRoseAtEveryStep) {
