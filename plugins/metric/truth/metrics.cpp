@@ -1,6 +1,7 @@
 #include "metrics.hpp"
 
 #include <bcse/ground_truth.hpp>
+#include <bcse/roles/belief.hpp>
 
 #include <stdexcept>
 
@@ -36,10 +37,13 @@ StageSpec GraspSuccess::spec() {
           .params = {},
           .ops = {{"check", "score the episode's grasp",
                    {in_port("lifted", "bool", "the driver held and lifted something"),
+                    in_port("reason", "string", "the driver's account of the grasp", true),
                     out_port("success", "bool", "the target was lifted"),
                     out_port("grasped", "string", "what was lifted (\"object\" or \"object.part\"), empty if nothing"),
                     out_port("collided", "string",
-                             "what an unexpected contact of the arm hit this episode (\"link5 with wall\"), empty if nothing")}}}};
+                             "what an unexpected contact of the arm hit this episode (\"link5 with wall\"), empty if nothing"),
+                    out_port("cause", "string",
+                             "what a failure means for the user: what was lifted instead of the target, else `reason`")}}}};
 }
 
 bool GraspSuccess::matches(const std::string& target, const std::string& grasped) {
@@ -53,14 +57,46 @@ void GraspSuccess::run(std::string_view, Io& io, Context& ctx) {
   const GroundTruth* gt = ctx.ground_truth();
   if (!gt) throw std::runtime_error("metric.grasp needs the episode's ground truth (a simulated scene)");
   const std::string grasped = io.in<bool>("lifted") ? gt->grasped() : std::string();
-  io.out("success", matches(gt->target(), grasped));
+  const bool success = matches(gt->target(), grasped);
+  const std::string* reason = io.in_opt<std::string>("reason");
+  io.out("success", success);
   io.out("grasped", grasped);
   io.out("collided", gt->collided());
+  // The driver only knows something rose; the metric knows what.
+  io.out("cause", !success && !grasped.empty() ? "lifted " + grasped + ", not the target " + gt->target()
+                                              : reason ? *reason : std::string());
+}
+
+StageSpec BeliefMass::spec() {
+  return {.type = "metric.belief_mass",
+          .description = "belief mass inside the target's true box, and whether it rose at every step of the episode",
+          .params = {},
+          .ops = {{"track", "measure b_t after b_0 or an update",
+                   {in_port("belief", "Belief", "b_t"),
+                    out_port("mass", "double", "mass of b_t inside the target's true box"),
+                    out_port("rising", "bool",
+                             "every call this episode after the first found more mass than the call before it")}}}};
+}
+
+void BeliefMass::reset(const EpisodeSpec&, Context&) {
+  last_ = -1;
+  rising_ = true;
+}
+
+void BeliefMass::run(std::string_view, Io& io, Context& ctx) {
+  const GroundTruth* gt = ctx.ground_truth();
+  if (!gt) throw std::runtime_error("metric.belief_mass needs the episode's ground truth (a simulated scene)");
+  const double mass = io.in<Belief>("belief").mass_in(gt->target_box());
+  if (last_ >= 0 && !(mass > last_)) rising_ = false;
+  last_ = mass;
+  io.out("mass", mass);
+  io.out("rising", rising_);
 }
 
 static void register_stages(Registrar& r) {
   r.add<Localization>(Localization::spec());
   r.add<GraspSuccess>(GraspSuccess::spec());
+  r.add<BeliefMass>(BeliefMass::spec());
 }
 
 }  // namespace bcse::metric
