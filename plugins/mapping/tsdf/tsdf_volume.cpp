@@ -255,6 +255,25 @@ std::optional<double> TsdfVolume::sdf_at(const Vec3& p) const {
   return acc;
 }
 
+double TsdfVolume::field(const Vec3& p, double fallback) const {
+  // sdf_at without its divisions and optionals: trilinear where all 8 neighbours are observed.
+  const int n[3] = {lat_.nx, lat_.ny, lat_.nz};
+  const Vec3 g = (p - lat_.origin) * (1.0 / lat_.voxel) - Vec3::Constant(0.5);
+  const int x0 = int(std::floor(g.x())), y0 = int(std::floor(g.y())), z0 = int(std::floor(g.z()));
+  if (x0 < 0 || y0 < 0 || z0 < 0 || x0 + 1 >= n[0] || y0 + 1 >= n[1] || z0 + 1 >= n[2]) return sdf_at(p).value_or(fallback);
+  const double fx = g.x() - x0, fy = g.y() - y0, fz = g.z() - z0;
+  const std::size_t j0 = static_cast<std::size_t>(lat_.index(x0, y0, z0));
+  const std::size_t sy = static_cast<std::size_t>(n[0]), sz = sy * static_cast<std::size_t>(n[1]);
+  const std::size_t j[8] = {j0, j0 + 1, j0 + sy, j0 + sy + 1, j0 + sz, j0 + sz + 1, j0 + sz + sy, j0 + sz + sy + 1};
+  double acc = 0;
+  for (int c = 0; c < 8; ++c) {
+    if (state_[j[c]] == kStateUnknown) return sdf_at(p).value_or(fallback);  // unobserved (weight 0)
+    const int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
+    acc += (dx ? fx : 1 - fx) * (dy ? fy : 1 - fy) * (dz ? fz : 1 - fz) * sdf_[j[c]];
+  }
+  return acc;
+}
+
 Map::Ray TsdfVolume::cast(const Vec3& o, const Vec3& dir, double max_range) const {
   Map::Ray out;
   const double s = lat_.voxel, bs = s * kBrick;
@@ -283,198 +302,7 @@ Map::Ray TsdfVolume::cast(const Vec3& o, const Vec3& dir, double max_range) cons
 }
 
 std::optional<double> TsdfVolume::surface_distance(const Vec3& o, const Vec3& dir, double max_range) const {
-  return march(o, dir, 0.0, max_range);
-}
-
-std::optional<double> TsdfVolume::march(const Vec3& o, const Vec3& dir, double t_begin, double t_end) const {
-  const double s = lat_.voxel;
-  const int n[3] = {lat_.nx, lat_.ny, lat_.nz};
-  constexpr std::uint8_t kSurface = kHasOccupied | kHasNegative;
-  // The last voxel seen: observed or not, its sdf and the midpoint of its segment.
-  bool prev_seen = false;
-  float prev_sdf = 0;
-  double prev_t = 0;
-  // After a skipped block the last voxel is the one the ray left it through: read
-  // only when a voxel is next visited (most skips are followed by more skips).
-  bool pending = false;
-  double skip_t0 = 0, skip_t1 = 0;
-  const Vec3 inv = dir.cwiseInverse();
-  const double is = 1.0 / s;
-  auto resolve = [&] {
-    pending = false;
-    const Vec3 g = (o + dir * std::max(skip_t0, skip_t1 - 1e-6 * s) - lat_.origin) * is;
-    const int x = std::clamp(int(std::floor(g.x())), 0, n[0] - 1), y = std::clamp(int(std::floor(g.y())), 0, n[1] - 1),
-              z = std::clamp(int(std::floor(g.z())), 0, n[2] - 1);
-    const auto j = static_cast<std::size_t>(lat_.index(x, y, z));
-    prev_seen = weight_[j] > 0;
-    prev_sdf = prev_seen ? sdf_[j] : 0.0f;
-    // Midpoint of that voxel's segment of the ray, as a walk through it would have it.
-    const Vec3 lo = lat_.origin + s * Vec3(x, y, z);
-    double ta = t_begin, tb = t_end;
-    for (int a = 0; a < 3; ++a) {
-      if (dir[a] == 0.0) continue;
-      double ea = (lo[a] - o[a]) * inv[a], eb = (lo[a] + s - o[a]) * inv[a];
-      if (ea > eb) std::swap(ea, eb);
-      ta = std::max(ta, ea), tb = std::min(tb, eb);
-    }
-    prev_t = ta <= tb ? 0.5 * (ta + tb) : std::max(skip_t0, skip_t1 - 0.5 * s);
-  };
-  // sdf_at without its divisions and optionals: trilinear where all 8 neighbours are observed.
-  auto field = [&](const Vec3& p, double fallback) {
-    const Vec3 g = (p - lat_.origin) * is - Vec3::Constant(0.5);
-    const int x0 = int(std::floor(g.x())), y0 = int(std::floor(g.y())), z0 = int(std::floor(g.z()));
-    if (x0 < 0 || y0 < 0 || z0 < 0 || x0 + 1 >= n[0] || y0 + 1 >= n[1] || z0 + 1 >= n[2]) return sdf_at(p).value_or(fallback);
-    const double fx = g.x() - x0, fy = g.y() - y0, fz = g.z() - z0;
-    const std::size_t j0 = static_cast<std::size_t>(lat_.index(x0, y0, z0));
-    const std::size_t sy = static_cast<std::size_t>(n[0]), sz = sy * static_cast<std::size_t>(n[1]);
-    const std::size_t j[8] = {j0, j0 + 1, j0 + sy, j0 + sy + 1, j0 + sz, j0 + sz + 1, j0 + sz + sy, j0 + sz + sy + 1};
-    double acc = 0;
-    for (int c = 0; c < 8; ++c) {
-      if (weight_[j[c]] <= 0) return sdf_at(p).value_or(fallback);
-      const int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
-      acc += (dx ? fx : 1 - fx) * (dy ? fy : 1 - fy) * (dz ? fz : 1 - fz) * sdf_[j[c]];
-    }
-    return acc;
-  };
-  std::optional<double> hit;
-  auto voxel = [&](std::size_t j, double t0, double t1) {
-    if (pending) resolve();
-    const double tm = 0.5 * (t0 + t1);
-    if (weight_[j] > 0) {
-      const float sd = sdf_[j];
-      if (prev_seen && prev_sdf > 0) {
-        if (sd > 0) {
-          prev_sdf = sd;
-          prev_t = tm;
-          return true;
-        }
-        // Bracketed: one secant step on the interpolated field.
-        const double fa = field(o + dir * prev_t, prev_sdf);
-        const double fb = field(o + dir * tm, sd);
-        const double f = (fa > 0 && fb <= 0 && fa - fb > 0) ? fa / (fa - fb) : prev_sdf / double(prev_sdf - sd);
-        hit = prev_t + f * (tm - prev_t);
-        return false;
-      }
-      if (sd >= -band_ && sd <= band_) {  // an occupied cell not reached from the positive side
-        hit = t0;
-        return false;
-      }
-      prev_seen = true;
-      prev_sdf = sd;
-    } else {
-      prev_seen = false;
-    }
-    prev_t = tm;
-    return true;
-  };
-  // Bricks, then their 4^3 blocks, then voxels: only blocks holding a surface are walked voxel by voxel.
-  traverse_inv(o, dir, inv, lat_.origin, s * kBrick, bn_, t_begin, t_end, [&](int bx, int by, int bz, double tb0, double tb1) {
-    if (!(brick_[(static_cast<std::size_t>(bz) * bn_[1] + by) * bn_[0] + bx] & kSurface)) {
-      pending = true, skip_t0 = tb0, skip_t1 = tb1;
-      return true;
-    }
-    const int sb[3] = {bx * 2, by * 2, bz * 2};
-    const int sm[3] = {std::min(2, sn_[0] - sb[0]), std::min(2, sn_[1] - sb[1]), std::min(2, sn_[2] - sb[2])};
-    const Vec3 b_org = lat_.origin + (s * kSub) * Vec3(sb[0], sb[1], sb[2]);
-    return traverse_inv(o, dir, inv, b_org, s * kSub, sm, tb0, tb1, [&](int sx, int sy, int sz, double ts0, double ts1) {
-      const int gs[3] = {sb[0] + sx, sb[1] + sy, sb[2] + sz};
-      if (!(sub_[(static_cast<std::size_t>(gs[2]) * sn_[1] + gs[1]) * sn_[0] + gs[0]] & kSurface)) {
-        pending = true, skip_t0 = ts0, skip_t1 = ts1;
-        return true;
-      }
-      const int base[3] = {gs[0] * kSub, gs[1] * kSub, gs[2] * kSub};
-      const int m[3] = {std::min(kSub, n[0] - base[0]), std::min(kSub, n[1] - base[1]), std::min(kSub, n[2] - base[2])};
-      const Vec3 v_org = lat_.origin + s * Vec3(base[0], base[1], base[2]);
-      return traverse_inv(o, dir, inv, v_org, s, m, ts0, ts1, [&](int x, int y, int z, double t0, double t1) {
-        return voxel(static_cast<std::size_t>(lat_.index(base[0] + x, base[1] + y, base[2] + z)), t0, t1);
-      });
-    });
-  });
-  return hit;
-}
-
-std::vector<TsdfVolume::TileRange> TsdfVolume::surface_ranges(const CameraIntrinsics& k, const Pose& T, int tiles_x,
-                                                              int tiles_y) const {
-  std::vector<TileRange> tiles(static_cast<std::size_t>(tiles_x) * tiles_y);
-  const Eigen::Matrix3d Rt = T.linear().transpose();
-  const Vec3 c = T.translation();
-  const double bs = lat_.voxel * kBrick;
-  const Vec3 hi_all = lat_.origin + lat_.voxel * Vec3(lat_.nx, lat_.ny, lat_.nz);
-  auto cover = [&](int tx0, int tx1, int ty0, int ty1, float tmin, float tmax) {
-    for (int ty = ty0; ty <= ty1; ++ty)
-      for (int tx = tx0; tx <= tx1; ++tx) {
-        TileRange& r = tiles[static_cast<std::size_t>(ty) * tiles_x + tx];
-        r.t_min = std::min(r.t_min, tmin);
-        r.t_max = std::max(r.t_max, tmax);
-      }
-  };
-  for (int bz = 0; bz < bn_[2]; ++bz)
-    for (int by = 0; by < bn_[1]; ++by)
-      for (int bxi = 0; bxi < bn_[0]; ++bxi) {
-        if (!(brick_[(static_cast<std::size_t>(bz) * bn_[1] + by) * bn_[0] + bxi] & (kHasOccupied | kHasNegative))) continue;
-        const Vec3 lo = lat_.origin + bs * Vec3(bxi, by, bz), hi = (lo + Vec3::Constant(bs)).cwiseMin(hi_all);
-        // Any ray meets the brick no nearer than the camera's distance to the box,
-        // and no farther than its farthest corner.
-        const double tmin = (c - c.cwiseMax(lo).cwiseMin(hi)).norm();
-        double tmax = 0, umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
-        bool behind = false;
-        for (int q = 0; q < 8; ++q) {
-          const Vec3 w((q & 1) ? hi.x() : lo.x(), (q & 2) ? hi.y() : lo.y(), (q & 4) ? hi.z() : lo.z());
-          tmax = std::max(tmax, (w - c).norm());
-          const Vec3 p = Rt * (w - c);
-          if (p.z() <= 1e-9) {
-            behind = true;
-            continue;
-          }
-          const double u = k.fx * p.x() / p.z() + k.cx, v = k.fy * p.y() / p.z() + k.cy;
-          umin = std::min(umin, u), umax = std::max(umax, u), vmin = std::min(vmin, v), vmax = std::max(vmax, v);
-        }
-        // A brick reaching behind the image plane may project anywhere.
-        if (behind) {
-          cover(0, tiles_x - 1, 0, tiles_y - 1, float(tmin), float(tmax));
-          continue;
-        }
-        // Pixel u's ray passes through image coordinate u: it can meet the brick only if umin <= u <= umax.
-        const double tile = kTile;
-        if (umax < 0 || vmax < 0 || umin > k.width - 1 || vmin > k.height - 1) continue;
-        const int tx0 = std::max(0, int(std::floor(std::ceil(umin - 1e-6) / tile)));
-        const int tx1 = std::min(tiles_x - 1, int(std::floor((umax + 1e-6) / tile)));
-        const int ty0 = std::max(0, int(std::floor(std::ceil(vmin - 1e-6) / tile)));
-        const int ty1 = std::min(tiles_y - 1, int(std::floor((vmax + 1e-6) / tile)));
-        cover(tx0, tx1, ty0, ty1, float(tmin), float(tmax));
-      }
-  return tiles;
-}
-
-DepthImage TsdfVolume::render_depth(const CameraIntrinsics& k, const Pose& T) const {
-  DepthImage out(k.width, k.height, 1, 0.0f);
-  const int tiles_x = (k.width + kTile - 1) / kTile, tiles_y = (k.height + kTile - 1) / kTile;
-  const std::vector<TileRange> tiles = surface_ranges(k, T, tiles_x, tiles_y);
-  const Eigen::Matrix3d R = T.linear();
-  const Vec3 o = T.translation();
-  // Starting this far before the nearest surface brick keeps the march exact: the
-  // first voxels it visits cannot hit, so they set its memory as a march from 0 would.
-  const double margin = 3 * std::sqrt(3.0) * lat_.voxel;
-  // Tile by tile: neighbouring rays read the same voxels while they are still in cache.
-  tbb::parallel_for(tbb::blocked_range<int>(0, tiles_y), [&](const tbb::blocked_range<int>& r) {
-    for (int ty = r.begin(); ty != r.end(); ++ty)
-      for (int tx = 0; tx < tiles_x; ++tx) {
-        const TileRange& tr = tiles[static_cast<std::size_t>(ty) * tiles_x + tx];
-        if (!(tr.t_min <= tr.t_max)) continue;  // no surface brick projects here
-        const int v1 = std::min(k.height, (ty + 1) * kTile), u1 = std::min(k.width, (tx + 1) * kTile);
-        for (int v = ty * kTile; v < v1; ++v)
-          for (int u = tx * kTile; u < u1; ++u) {
-            Vec3 dc((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
-            dc.normalize();
-            const double t0 = std::max(0.0, double(tr.t_min) - margin);
-            const double t1 = std::min(k.max_depth / dc.z(), double(tr.t_max) + margin);
-            if (!(t0 < t1)) continue;
-            const auto t = march(o, R * dc, t0, t1);
-            if (t) out.at(u, v) = static_cast<float>(*t * dc.z());
-          }
-      }
-  });
-  return out;
+  return walk(o, dir, 0.0, max_range);
 }
 
 SurfaceCloud TsdfVolume::surface(double min_weight) const {

@@ -55,14 +55,18 @@ class TsdfVolume {
 
  private:
   enum BrickBits : std::uint8_t { kHasUnknown = 1, kHasFree = 2, kHasOccupied = 4, kHasNegative = 8 };
-  static constexpr int kTile = 8;  ///< render_depth bounds its rays per kTile x kTile pixels
-  struct TileRange {
+  static constexpr int kCell = 4;  ///< render_depth bounds its rays per kCell x kCell pixels
+  struct RayRange {
     float t_min = std::numeric_limits<float>::infinity(), t_max = -std::numeric_limits<float>::infinity();
   };
-  /// Per image tile, the distances along its rays between which surface bricks lie.
-  std::vector<TileRange> surface_ranges(const CameraIntrinsics& k, const Pose& T, int tiles_x, int tiles_y) const;
-  /// surface_distance over t in [t_begin, t_end].
-  std::optional<double> march(const Vec3& o, const Vec3& dir, double t_begin, double t_end) const;
+  /// Per image cell, the distances along its rays between which blocks holding a surface lie.
+  std::vector<RayRange> surface_ranges(const CameraIntrinsics& k, const Pose& T, int cells_x, int cells_y) const;
+  /// surface_distance over t in [t_begin, t_end]: voxel by voxel where a 4^3 block
+  /// holds a surface, a block at a time elsewhere. Started outside every block holding
+  /// a surface, it returns what a walk from the camera would.
+  std::optional<double> walk(const Vec3& o, const Vec3& dir, double t_begin, double t_end) const;
+  /// Trilinear sdf at p where all 8 neighbours are observed, else sdf_at(p), else `fallback`.
+  double field(const Vec3& p, double fallback) const;
   void summarise_bricks();
   /// Sorts the bricks for one frame: skipped (every voxel behind the surface by more
   /// than the truncation, or without depth), free space (every voxel in front by
