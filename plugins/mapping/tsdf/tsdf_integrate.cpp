@@ -30,7 +30,21 @@ inline void scalar_range(const RowArgs& a, int x0, int x1, float* sdf, float* we
   }
 }
 
-__attribute__((target("avx2,fma"))) void avx2_range(const RowArgs& a, int x0, int x1, float* sdf, float* weight,
+// Writes the state codes of eight voxels from three lane masks (bit k for voxel k):
+// free (sdf > band), not below -band, and updated (the others keep their code).
+__attribute__((target("avx2,fma,bmi2"))) inline void store_codes(std::uint8_t* state, unsigned free, unsigned above,
+                                                                 unsigned upd) {
+  constexpr std::uint64_t kOnes = 0x0101010101010101ull;
+  const std::uint64_t f = _pdep_u64(free, kOnes), o = _pdep_u64(above & ~free, kOnes),
+                      n = _pdep_u64(~above & ~free & 0xffu, kOnes), m = _pdep_u64(upd, kOnes) * 0xff;
+  const std::uint64_t codes = f * kStateFree | o * kStateOccupied | n * kStateNegative;
+  std::uint64_t old;
+  std::memcpy(&old, state, 8);
+  old = (old & ~m) | (codes & m);
+  std::memcpy(state, &old, 8);
+}
+
+__attribute__((target("avx2,fma,bmi2"))) void avx2_range(const RowArgs& a, int x0, int x1, float* sdf, float* weight,
                                                      std::uint8_t* state) {
   const __m256 lane = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256 ax = _mm256_set1_ps(a.ax), ay = _mm256_set1_ps(a.ay), az = _mm256_set1_ps(a.az);
@@ -43,8 +57,6 @@ __attribute__((target("avx2,fma"))) void avx2_range(const RowArgs& a, int x0, in
   const __m256 maxw = _mm256_set1_ps(a.max_weight);
   const __m256i umax = _mm256_set1_epi32(a.width - 1), vmax = _mm256_set1_epi32(a.height - 1);
   const __m256i izero = _mm256_setzero_si256(), width = _mm256_set1_epi32(a.width);
-  const __m256i c_free = _mm256_set1_epi32(kStateFree), c_occ = _mm256_set1_epi32(kStateOccupied),
-                c_neg = _mm256_set1_epi32(kStateNegative);
   int x = x0;
   for (; x + 7 <= x1; x += 8) {
     const __m256 xs = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(x)), lane);
@@ -66,16 +78,10 @@ __attribute__((target("avx2,fma"))) void avx2_range(const RowArgs& a, int x0, in
     const __m256 s1 = _mm256_blendv_ps(s0, sn, upd);
     _mm256_storeu_ps(sdf + x, s1);
     _mm256_storeu_ps(weight + x, _mm256_blendv_ps(w0, _mm256_min_ps(w0p, maxw), upd));
-    // New state codes where updated; untouched lanes keep theirs.
-    const __m256 is_free = _mm256_cmp_ps(s1, band, _CMP_GT_OQ);
-    const __m256 is_occ = _mm256_andnot_ps(is_free, _mm256_cmp_ps(s1, nband, _CMP_GE_OQ));
-    __m256i code = _mm256_blendv_epi8(c_neg, c_occ, _mm256_castps_si256(is_occ));
-    code = _mm256_blendv_epi8(code, c_free, _mm256_castps_si256(is_free));
-    alignas(32) std::int32_t c[8], m[8];
-    _mm256_store_si256(reinterpret_cast<__m256i*>(c), code);
-    _mm256_store_si256(reinterpret_cast<__m256i*>(m), _mm256_castps_si256(upd));
-    for (int k = 0; k < 8; ++k)
-      if (m[k]) state[x + k] = static_cast<std::uint8_t>(c[k]);
+    // New state codes where updated; untouched lanes keep theirs. One 8-byte store,
+    // so that reading the eight codes back (the block summaries) is forwarded from it.
+    store_codes(state + x, _mm256_movemask_ps(_mm256_cmp_ps(s1, band, _CMP_GT_OQ)),
+                _mm256_movemask_ps(_mm256_cmp_ps(s1, nband, _CMP_GE_OQ)), _mm256_movemask_ps(upd));
   }
   scalar_range(a, x, x1, sdf, weight, state);
 }
@@ -90,10 +96,10 @@ inline void scalar_free(const RowArgs& a, int x0, int x1, float* sdf, float* wei
   }
 }
 
-__attribute__((target("avx2,fma"))) void avx2_free(const RowArgs& a, int x0, int x1, float* sdf, float* weight,
+__attribute__((target("avx2,fma,bmi2"))) void avx2_free(const RowArgs& a, int x0, int x1, float* sdf, float* weight,
                                                     std::uint8_t* state) {
   const __m256 one = _mm256_set1_ps(1.0f), trunc = _mm256_set1_ps(a.trunc), maxw = _mm256_set1_ps(a.max_weight);
-  const __m256 band = _mm256_set1_ps(a.band);
+  const __m256 band = _mm256_set1_ps(a.band), nband = _mm256_set1_ps(-a.band);
   int x = x0;
   for (; x + 7 <= x1; x += 8) {
     const __m256 w0 = _mm256_loadu_ps(weight + x), s0 = _mm256_loadu_ps(sdf + x);
@@ -101,21 +107,15 @@ __attribute__((target("avx2,fma"))) void avx2_free(const RowArgs& a, int x0, int
     const __m256 s1 = _mm256_div_ps(_mm256_fmadd_ps(s0, w0, trunc), w0p);
     _mm256_storeu_ps(sdf + x, s1);
     _mm256_storeu_ps(weight + x, _mm256_min_ps(w0p, maxw));
-    const int free_bits = _mm256_movemask_ps(_mm256_cmp_ps(s1, band, _CMP_GT_OQ));
-    if (free_bits == 0xff) {
-      std::memset(state + x, kStateFree, 8);
-      continue;
-    }
-    alignas(32) float v[8];
-    _mm256_store_ps(v, s1);
-    for (int k = 0; k < 8; ++k)
-      state[x + k] = v[k] > a.band ? kStateFree : v[k] >= -a.band ? kStateOccupied : kStateNegative;
+    store_codes(state + x, _mm256_movemask_ps(_mm256_cmp_ps(s1, band, _CMP_GT_OQ)),
+                _mm256_movemask_ps(_mm256_cmp_ps(s1, nband, _CMP_GE_OQ)), 0xff);
   }
   scalar_free(a, x, x1, sdf, weight, state);
 }
 
 bool have_avx2() {
-  static const bool yes = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  static const bool yes =
+      __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi2");
   return yes;
 }
 }  // namespace

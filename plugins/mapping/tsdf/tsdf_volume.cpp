@@ -16,6 +16,24 @@ namespace bcse::mapping {
 namespace {
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
+// Which state codes (0..3) the m <= 8 states hold: bit c of the low nibble for the
+// first four voxels, of the high nibble for the next four (a missing voxel adds none).
+std::uint8_t segment_codes(const std::uint8_t* st, int m) {
+  constexpr std::uint64_t kOnes = 0x0101010101010101ull;
+  std::uint64_t v = 0;
+  if (m == 8)
+    std::memcpy(&v, st, 8);
+  else
+    for (int x = 0; x < m; ++x) v |= std::uint64_t(st[x]) << (8 * x);
+  // Per byte, 1 << code (1, 2, 4 or 8), without a carry between bytes:
+  // (1 + bit 0) times 4 where bit 1 is set.
+  const std::uint64_t x = kOnes + (v & kOnes), hi = ((v >> 1) & kOnes) * 0xff;
+  std::uint64_t r = (x + ((x * 3) & hi)) & (m == 8 ? ~0ull : (1ull << (8 * m)) - 1);
+  r |= r >> 8;
+  r |= r >> 16;  // bytes 0 and 4 now hold the codes of voxels 0-3 and 4-7
+  return static_cast<std::uint8_t>((r & 0xf) | ((r >> 28) & 0xf0));
+}
+
 // Narrows [lo, hi] to the x where c0 + c1 x >= 0.
 void keep_nonneg(double c0, double c1, double& lo, double& hi) {
   if (c1 > 0) {
@@ -49,8 +67,17 @@ TsdfVolume::TsdfVolume(const VoxelLattice& lattice, double truncation, double ma
   brick_.assign(static_cast<std::size_t>(bn_[0]) * bn_[1] * bn_[2], kHasUnknown);
   for (int a = 0; a < 3; ++a) sn_[a] = ((a == 0 ? lat_.nx : a == 1 ? lat_.ny : lat_.nz) + kSub - 1) / kSub;
   sub_.assign(static_cast<std::size_t>(sn_[0]) * sn_[1] * sn_[2], kHasUnknown);
-  span_lo_.assign(static_cast<std::size_t>(lat_.ny) * lat_.nz, 0);
-  span_hi_.assign(span_lo_.size(), -1);
+  // Every voxel unknown; rows and voxels past the lattice's edge hold no code.
+  seg_codes_.assign(brick_.size() * kBrick * kBrick, 0);
+  for (std::size_t bi = 0; bi < brick_.size(); ++bi) {
+    const int bx = int(bi % std::size_t(bn_[0])), by = int(bi / std::size_t(bn_[0]) % std::size_t(bn_[1])),
+              bz = int(bi / (std::size_t(bn_[0]) * std::size_t(bn_[1])));
+    const int m = std::min(kBrick, lat_.nx - bx * kBrick);
+    for (int dz = 0; dz < kBrick; ++dz)
+      for (int dy = 0; dy < kBrick; ++dy)
+        if (by * kBrick + dy < lat_.ny && bz * kBrick + dz < lat_.nz)
+          seg_codes_[bi * kBrick * kBrick + std::size_t(dz * kBrick + dy)] = m > kSub ? 0x11 : 0x01;
+  }
 }
 
 void TsdfVolume::integrate(const DepthImage& depth, const CameraIntrinsics& k, const Pose& T_base_camera,
@@ -73,7 +100,6 @@ void TsdfVolume::integrate(const DepthImage& depth, const CameraIntrinsics& k, c
     dmax = ok ? std::max(dmax, z) : dmax;
   }
   if (dmax == 0) return;
-  std::fill(span_hi_.begin(), span_hi_.end(), -1);
 
   const Pose T_cb = T_base_camera.inverse();
   const Eigen::Matrix3d R = T_cb.linear();
@@ -106,19 +132,23 @@ void TsdfVolume::integrate(const DepthImage& depth, const CameraIntrinsics& k, c
       // converting (a double beyond int's range does not convert).
       if (!(lo <= hi)) lo = 1, hi = 0;
       const int x0 = static_cast<int>(std::ceil(lo)), x1 = static_cast<int>(std::floor(hi));
-      span_lo_[static_cast<std::size_t>(row)] = x0;
-      span_hi_[static_cast<std::size_t>(row)] = x1;
       if (x0 > x1) continue;
       RowArgs args = base;
       args.ax = float(a.x()), args.ay = float(a.y()), args.az = float(a.z());
       const std::size_t off = static_cast<std::size_t>(lat_.index(0, y, z));
-      const std::uint8_t* cls = brick_class_.data() + (static_cast<std::size_t>(z / kBrick) * bn_[1] + y / kBrick) * bn_[0];
+      const std::size_t brick_row = (static_cast<std::size_t>(z / kBrick) * bn_[1] + y / kBrick) * bn_[0];
+      const std::uint8_t* cls = brick_class_.data() + brick_row;
+      const std::size_t seg = static_cast<std::size_t>((z % kBrick) * kBrick + y % kBrick);
       for (int b = x0 / kBrick; b <= x1 / kBrick; ++b) {
+        if (cls[b] == kBrickSkip) continue;
         const int s0 = std::max(x0, b * kBrick), s1 = std::min(x1, b * kBrick + kBrick - 1);
         if (cls[b] == kBrickFree)
           integrate_free_row(args, s0, s1, sdf_.data() + off, weight_.data() + off, state_.data() + off);
-        else if (cls[b] == kBrickMixed)
+        else
           integrate_row(args, s0, s1, sdf_.data() + off, weight_.data() + off, state_.data() + off);
+        // The codes of the segment while it is in cache: the summaries then read one byte per row.
+        seg_codes_[(brick_row + b) * kBrick * kBrick + seg] = segment_codes(state_.data() + off + b * kBrick,
+                                                                            std::min(kBrick, lat_.nx - b * kBrick));
       }
     }
   });
@@ -160,17 +190,20 @@ void TsdfVolume::classify_bricks(const std::vector<float>& d, const CameraIntrin
           }
         }
         std::uint8_t c = kBrickMixed;
+        if (zhi < zmin - eps) c = kBrickSkip;  // wholly behind the camera: no row span reaches it
         if (zlo > zmin) {
           // Pixels the voxel centres can round to (one more each side for float rounding), in the image.
           const int u0 = std::clamp(int(std::floor(ulo + 0.5)) - 1, 0, W - 1), u1 = std::clamp(int(std::floor(uhi + 0.5)) + 1, 0, W - 1);
           const int v0 = std::clamp(int(std::floor(vlo + 0.5)) - 1, 0, H - 1), v1 = std::clamp(int(std::floor(vhi + 0.5)) + 1, 0, H - 1);
           float dmin = std::numeric_limits<float>::infinity(), dmax = 0;
+          // Wholly beside the image (a pixel more for float rounding): no row span reaches it.
+          const bool beside = uhi < -1.5 || vhi < -1.5 || ulo > W + 0.5 || vlo > H + 0.5;
           for (int tv = v0 / kT; tv <= v1 / kT; ++tv)
             for (int tu = u0 / kT; tu <= u1 / kT; ++tu) {
               dmin = std::min(dmin, tile_min_[static_cast<std::size_t>(tv) * tw + tu]);
               dmax = std::max(dmax, tile_max_[static_cast<std::size_t>(tv) * tw + tu]);
             }
-          if (dmax < zlo - trunc_ - eps)
+          if (beside || dmax < zlo - trunc_ - eps)
             c = kBrickSkip;  // behind every surface it projects onto, or no depth there
           else if (dmin > zhi + trunc_ + eps)
             c = kBrickFree;  // in front of every surface by more than the truncation
@@ -182,58 +215,28 @@ void TsdfVolume::classify_bricks(const std::vector<float>& d, const CameraIntrin
 }
 
 void TsdfVolume::summarise_bricks() {
-  const int nbz = bn_[2], nby = bn_[1], nbx = bn_[0];
-  tbb::parallel_for(tbb::blocked_range<int>(0, nbz * nby), [&](const tbb::blocked_range<int>& r) {
-    for (int bzy = r.begin(); bzy != r.end(); ++bzy) {
-      const int by = bzy % nby, bz = bzy / nby;
-      const int y0 = by * kBrick, y1 = std::min(lat_.ny, y0 + kBrick), z0 = bz * kBrick, z1 = std::min(lat_.nz, z0 + kBrick);
-      for (int bxi = 0; bxi < nbx; ++bxi) {
-        const int x0 = bxi * kBrick, x1 = std::min(lat_.nx, x0 + kBrick);
-        // Only bricks the last frame updated can have changed: not skipped, and within a row's span.
-        if (brick_class_[(static_cast<std::size_t>(bz) * nby + by) * nbx + bxi] == kBrickSkip) continue;
-        bool touched = false;
-        for (int z = z0; z < z1 && !touched; ++z)
-          for (int y = y0; y < y1 && !touched; ++y) {
-            const std::size_t row = static_cast<std::size_t>(z) * lat_.ny + y;
-            touched = span_lo_[row] < x1 && span_hi_[row] >= x0 && span_lo_[row] <= span_hi_[row];
-          }
-        if (!touched) continue;
-        unsigned sub[8] = {0, 0, 0, 0, 0, 0, 0, 0};  // the brick's 2 x 2 x 2 blocks
-        if (x1 - x0 == kBrick) {
-          // Four state codes (0..3, two bits each) per 32-bit word: which codes occur is
-          // a few bit operations per word instead of one shift per voxel.
-          std::uint32_t m[8][4] = {};
-          for (int z = z0; z < z1; ++z)
-            for (int y = y0; y < y1; ++y) {
-              const std::uint8_t* st = state_.data() + lat_.index(x0, y, z);
-              std::uint32_t w[2];
-              std::memcpy(w, st, 8);
-              const int q0 = ((z - z0) / kSub) * 4 + ((y - y0) / kSub) * 2;
-              for (int h = 0; h < 2; ++h) {
-                const std::uint32_t v = w[h], v1 = v >> 1;
-                std::uint32_t* mq = m[q0 + h];
-                mq[0] |= ~v & ~v1, mq[1] |= v & ~v1, mq[2] |= ~v & v1, mq[3] |= v & v1;
-              }
-            }
-          for (int q = 0; q < 8; ++q)
-            for (int c = 0; c < 4; ++c) sub[q] |= (m[q][c] & 0x01010101u) ? 1u << c : 0u;
-        } else {
-          for (int z = z0; z < z1; ++z)
-            for (int y = y0; y < y1; ++y) {
-              const std::uint8_t* st = state_.data() + lat_.index(0, y, z);
-              unsigned* row = sub + ((z - z0) / kSub) * 4 + ((y - y0) / kSub) * 2;
-              for (int x = x0; x < x1; ++x) row[(x - x0) / kSub] |= 1u << st[x];
-            }
-        }
-        unsigned bits = 0;
-        for (int q = 0; q < 8; ++q) {
-          const int sx = 2 * bxi + (q & 1), sy = 2 * by + ((q >> 1) & 1), sz = 2 * bz + (q >> 2);
-          if (sx < sn_[0] && sy < sn_[1] && sz < sn_[2])
-            sub_[(static_cast<std::size_t>(sz) * sn_[1] + sy) * sn_[0] + sx] = static_cast<std::uint8_t>(sub[q]);
+  const std::size_t n = brick_.size();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t bi = r.begin(); bi != r.end(); ++bi) {
+      if (brick_class_[bi] == kBrickSkip) continue;  // unchanged
+      const std::uint8_t* c = seg_codes_.data() + bi * kBrick * kBrick;
+      unsigned sub[8] = {0, 0, 0, 0, 0, 0, 0, 0};  // the brick's 2 x 2 x 2 blocks
+      for (int zy = 0; zy < kBrick * kBrick; ++zy) {
+        const int q = ((zy / kBrick) / kSub) * 4 + ((zy % kBrick) / kSub) * 2;
+        sub[q] |= c[zy] & 0xfu;
+        sub[q + 1] |= c[zy] >> 4;
+      }
+      const int bxi = int(bi % std::size_t(bn_[0])), by = int(bi / std::size_t(bn_[0]) % std::size_t(bn_[1])),
+                bz = int(bi / (std::size_t(bn_[0]) * std::size_t(bn_[1])));
+      unsigned bits = 0;
+      for (int q = 0; q < 8; ++q) {
+        const int sx = 2 * bxi + (q & 1), sy = 2 * by + ((q >> 1) & 1), sz = 2 * bz + (q >> 2);
+        if (sx < sn_[0] && sy < sn_[1] && sz < sn_[2]) {
+          sub_[(static_cast<std::size_t>(sz) * sn_[1] + sy) * sn_[0] + sx] = static_cast<std::uint8_t>(sub[q]);
           bits |= sub[q];
         }
-        brick_[(static_cast<std::size_t>(bz) * nby + by) * nbx + bxi] = static_cast<std::uint8_t>(bits);
       }
+      brick_[bi] = static_cast<std::uint8_t>(bits);
     }
   });
 }

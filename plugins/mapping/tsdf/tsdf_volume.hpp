@@ -67,6 +67,7 @@ class TsdfVolume {
   std::optional<double> walk(const Vec3& o, const Vec3& dir, double t_begin, double t_end) const;
   /// Trilinear sdf at p where all 8 neighbours are observed, else sdf_at(p), else `fallback`.
   double field(const Vec3& p, double fallback) const;
+  /// Brick and block summaries of every brick the last frame did not skip, from seg_codes_.
   void summarise_bricks();
   /// Sorts the bricks for one frame: skipped (every voxel behind the surface by more
   /// than the truncation, or without depth), free space (every voxel in front by
@@ -81,7 +82,9 @@ class TsdfVolume {
   float trunc_, max_weight_, band_;
   std::vector<float> sdf_, weight_;
   std::vector<std::uint8_t> state_;  ///< Cell codes, and 3 for observed sdf < -one voxel
-  std::vector<int> span_lo_, span_hi_;  ///< per row (y, z): voxels the last frame updated
+  /// Per brick, per voxel row segment in it (64 bytes, z then y): the state codes its
+  /// voxels x 0-3 (low nibble) and 4-7 (high nibble) hold, kept by integration.
+  std::vector<std::uint8_t> seg_codes_;
   int bn_[3] = {0, 0, 0};
   std::vector<std::uint8_t> brick_;
   int sn_[3] = {0, 0, 0};
