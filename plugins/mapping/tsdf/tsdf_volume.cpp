@@ -185,7 +185,7 @@ void TsdfVolume::classify_bricks(const std::vector<float>& d, const CameraIntrin
           const Vec3 p = T_cb * lat_.center((q & 1) ? hi[0] : lo[0], (q & 2) ? hi[1] : lo[1], (q & 4) ? hi[2] : lo[2]);
           zlo = std::min(zlo, p.z()), zhi = std::max(zhi, p.z());
           if (p.z() > 0) {
-            const double u = k.fx * p.x() / p.z() + k.cx, v = k.fy * p.y() / p.z() + k.cy;
+            const double iz = 1.0 / p.z(), u = k.fx * p.x() * iz + k.cx, v = k.fy * p.y() * iz + k.cy;
             ulo = std::min(ulo, u), uhi = std::max(uhi, u), vlo = std::min(vlo, v), vhi = std::max(vhi, v);
           }
         }
@@ -198,7 +198,7 @@ void TsdfVolume::classify_bricks(const std::vector<float>& d, const CameraIntrin
           float dmin = std::numeric_limits<float>::infinity(), dmax = 0;
           // Wholly beside the image (a pixel more for float rounding): no row span reaches it.
           const bool beside = uhi < -1.5 || vhi < -1.5 || ulo > W + 0.5 || vlo > H + 0.5;
-          for (int tv = v0 / kT; tv <= v1 / kT; ++tv)
+          for (int tv = v0 / kT; tv <= v1 / kT && !beside; ++tv)
             for (int tu = u0 / kT; tu <= u1 / kT; ++tu) {
               dmin = std::min(dmin, tile_min_[static_cast<std::size_t>(tv) * tw + tu]);
               dmax = std::max(dmax, tile_max_[static_cast<std::size_t>(tv) * tw + tu]);
