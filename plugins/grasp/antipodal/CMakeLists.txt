@@ -10,7 +10,7 @@ if(NOT PCL_FOUND)
   return()
 endif()
 bcse_add_plugin(bcse_grasp_antipodal
-  SOURCES plugin.cpp antipodal.cpp fine_map.cpp sampler.cpp picture.cpp
+  SOURCES plugin.cpp antipodal.cpp fine_map.cpp sampler.cpp search_map_clearance.cpp picture.cpp
   LIBRARIES bcse_robot)
 # PCL's headers and libraries only for the file that uses them.
 # (as system headers, and never /usr/include itself, which would break #include_next).

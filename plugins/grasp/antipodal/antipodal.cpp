@@ -1,5 +1,7 @@
 #include "antipodal.hpp"
 
+#include "search_map_clearance.hpp"
+
 #include <bcse/robot/grasp_simulator.hpp>
 #include <bcse/robot/map_obstacles.hpp>
 #include <bcse/robot/robot_model.hpp>
@@ -56,6 +58,13 @@ StageSpec Antipodal::spec() {
                        "objects rest on supports: unknown search-map space above observed free space blocks the "
                        "gripper only within this sideways of unknown space standing on a support (m); negative: all "
                        "unknown blocks (keep it equal to the driver's)"),
+          param_double("planning_padding", 0.005, 0.0, 0.02,
+                       "the driver's safety distance to the map (robot_driver.sim's scene_padding): grasps are opened "
+                       "until fingers and palm clear the search map's cells by this on the approach (m; keep it equal "
+                       "to the driver's)"),
+          param_double("approach_distance", 0.08, 0.0, 0.3,
+                       "the driver's pre-grasp offset back along the approach, swept clear of the search map (m; keep "
+                       "it equal to the driver's)"),
           param_bool("picture", true, "write grasps_<n>.png per call: target surface, candidates by score, the plan"),
       },
   };
@@ -85,6 +94,8 @@ void Antipodal::configure(const Params& p, Context&) {
   refine_distance_ = p.get_double("refine_distance");
   picture_ = p.get_bool("picture");
   rest_overhang_ = p.get_double("rest_overhang");
+  planning_padding_ = p.get_double("planning_padding");
+  approach_distance_ = p.get_double("approach_distance");
 }
 
 void Antipodal::reset(const EpisodeSpec&, Context& ctx) {
@@ -176,6 +187,10 @@ GraspProposal Antipodal::generate(const GraspRequest& req, Context& ctx) {
     geo.rest_lattice = grid.lattice;
     geo.resting = resting_unknown(grid, rest_overhang_);
   }
+  // The search map's cells as the driver plans the approach against them.
+  const SearchMapClearance search =
+      SearchMapClearance::of(req.map, geo.policy, geo.resting, planning_padding_, approach_distance_);
+  geo.search = &search;
   last_ = sample_grasps(geo, p, req.box, gripper_, options_, seed_ ^ (0x9E37ull * calls_));
   const SampleResult& s = last_;
 

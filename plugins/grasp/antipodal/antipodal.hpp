@@ -43,6 +43,7 @@ class Antipodal final : public GraspGenerator {
   double max_unknown_ = 0.35, refine_distance_ = 0.3;
   bool picture_ = true;
   double rest_overhang_ = 0.03;
+  double planning_padding_ = 0.005, approach_distance_ = 0.08;
 
   // per episode
   std::unique_ptr<FineMap> fine_;

@@ -1,5 +1,7 @@
 #include "sampler.hpp"
 
+#include "search_map_clearance.hpp"
+
 #include <bcse/robot/observation_pose.hpp>
 
 #include <pcl/features/normal_3d.h>
@@ -254,36 +256,72 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
   Rng rng{seed};
   std::vector<Candidate> pool;
   // Checks and scores one pose: target support under each finger, a target point
-  // and no neighbour between the fingers, fingers and palm clear of the map.
+  // and no neighbour between the fingers, fingers and palm clear of the local map
+  // and of the search map as the driver sees it (its cells reach farther than
+  // the local map's). A blocked pose is opened wider, up to the stroke, then
+  // backed off along its approach, up to `max_retreat`, while the support
+  // holds: the first clear variant is kept.
   const auto consider = [&](Grasp g, double span, const std::vector<int>& near, int view, double weight) {
-    const Vec3 ext(gr.finger_size.x(), g.width, gr.finger_size.z());
     const Vec3 centre = g.T_base_grasp * Vec3(0, 0, gr.finger_centre_z);
-    int left = 0, right = 0;
-    bool near_target = false;
+    const auto between = [&](const Vec3& l, double width) {
+      return std::abs(l.x()) <= 0.5 * gr.finger_size.x() && std::abs(l.y()) <= 0.5 * width &&
+             std::abs(l.z()) <= 0.5 * gr.finger_size.z();
+    };
+    std::vector<Vec3> local;  // the neighbourhood in the fingers' frame, the plane left out
+    std::vector<std::size_t> which;
     for (int j : near) {
       const auto ju = static_cast<std::size_t>(j);
       if (label[ju] == Plane) continue;
-      const Vec3 l = g.T_base_grasp.linear().transpose() * (P(ju) - centre);
-      if ((l.array().abs() > 0.5 * ext.array()).any()) continue;
-      if (label[ju] == Other) {
-        ++out.rejected_neighbour;
-        return;
-      }
-      near_target = near_target || is_target[ju];
-      if (std::abs(l.y()) > 0.5 * span - 0.01) (l.y() < 0 ? left : right)++;
+      local.push_back(g.T_base_grasp.linear().transpose() * (P(ju) - centre));
+      which.push_back(ju);
     }
-    if (!near_target || std::min(left, right) < o.min_support) {
-      ++out.rejected_support;
+    // 0: fine; 1: a neighbour between the fingers; 2: too little target under a finger.
+    int left = 0, right = 0;
+    const auto associate = [&](double width, double retreat) {
+      left = right = 0;
+      bool near_target = false;
+      for (std::size_t k = 0; k < local.size(); ++k) {
+        const Vec3 l = local[k] + Vec3(0, 0, retreat);
+        if (!between(l, width)) continue;
+        if (label[which[k]] == Other) return 1;
+        near_target = near_target || is_target[which[k]];
+        if (std::abs(l.y()) > 0.5 * span - 0.01) (l.y() < 0 ? left : right)++;
+      }
+      return !near_target || std::min(left, right) < o.min_support ? 2 : 0;
+    };
+    if (const int a = associate(g.width, 0)) {
+      ++(a == 1 ? out.rejected_neighbour : out.rejected_support);
       return;
     }
     Candidate cand;
     cand.view = view;
     std::string why;
-    if (!gripper_clear(geo, gr, g, &cand.clearance, &why)) {
+    const Grasp asked = g;
+    bool clear = false;
+    for (double retreat = 0; !clear && retreat <= o.max_retreat + 1e-9; retreat += o.retreat_step) {
+      if (retreat > 0 && associate(asked.width, retreat)) break;  // backed off past the target
+      g = asked;
+      g.T_base_grasp.translation() -= retreat * asked.T_base_grasp.linear().col(2);
+      while (true) {
+        std::string blocked;
+        if (gripper_clear(geo, gr, g, &cand.clearance, &blocked) &&
+            (!geo.search || geo.search->gripper_clear(gr, g, &blocked))) {
+          clear = true;
+          break;
+        }
+        if (why.empty()) why = blocked;
+        const double wider = std::min(gr.max_opening, g.width + o.opening_step);
+        if (wider <= g.width + 1e-9 || associate(wider, retreat) == 1) break;  // no wider, or onto a neighbour
+        g.width = wider;
+      }
+    }
+    if (!clear) {
       ++out.rejected_collision;
       ++out.blocked_by[why];
       return;
     }
+    associate(g.width, (g.T_base_grasp.translation() - asked.T_base_grasp.translation()).norm());
+    if (g.width > asked.width || !g.T_base_grasp.translation().isApprox(asked.T_base_grasp.translation())) ++out.adjusted;
     const Vec3 z = g.T_base_grasp.linear().col(2);
     cand.support = std::min(left, right);
     cand.approach = std::clamp(-z.z(), 0.0, 1.0);

@@ -15,6 +15,8 @@
 
 namespace bcse::grasp {
 
+struct SearchMapClearance;
+
 /// The parallel-jaw gripper in its grasp frame (z approach, y closing), from the URDF.
 struct GripperGeometry {
   Vec3 palm_size = Vec3::Zero();
@@ -42,6 +44,9 @@ struct SamplerOptions {
   double nms_distance = 0.01;     ///< m
   double nms_angle_deg = 20;
   double max_approach_up = 0.2;   ///< reject approaches whose z rises more than this (from below)
+  double opening_step = 0.005;    ///< m: a blocked pose is tried this much wider, up to the stroke
+  double retreat_step = 0.004;    ///< m: then backed off along its approach by this
+  double max_retreat = 0.02;      ///< m: at most this far, while its fingers still hold the target
 };
 
 struct Candidate {
@@ -63,6 +68,8 @@ struct LocalGeometry {
   /// on rest_lattice); empty: every unknown cell counts. Only these block.
   VoxelLattice rest_lattice{};
   std::vector<char> resting{};
+  /// The search map as the driver plans the approach against it (null: not checked).
+  const SearchMapClearance* search = nullptr;
   std::optional<double> sdf(const Vec3& p) const;
   bool blocks(const Vec3& p) const;
   Cell state(const Vec3& p) const;
@@ -80,7 +87,8 @@ struct SampleResult {
   int one_sided = 0;                ///< seeds with an axis whose far side was never observed
   int rejected_neighbour = 0;        ///< poses with a neighbour between the fingers
   int rejected_support = 0;         ///< poses with too little target under a finger
-  int rejected_collision = 0;       ///< poses whose fingers or palm enter the map
+  int rejected_collision = 0;       ///< poses whose fingers or palm enter the map at every opening
+  int adjusted = 0;                 ///< poses opened wider or backed off to clear the maps
   int rejected_faces = 0;           ///< extent grasps whose fingers would meet faces outside the friction cone
   std::map<std::string, int> blocked_by;  ///< what blocked them first ("unknown (map) finger", ...)
   double support_height = 0;        ///< the support plane's height under p* (z, base frame)
