@@ -247,6 +247,14 @@ GraspProposal Antipodal::generate(const GraspRequest& req, Context& ctx) {
   if (out.plan) {
     out.reason = "grasp " + std::to_string(checked) + " of " + std::to_string(out.grasps.size()) + " is feasible (" +
                  geometry.str() + ")";
+    const Vec3 t = out.plan->T_base_grasp.translation(), a = out.plan->T_base_grasp.linear().col(2),
+               y = out.plan->T_base_grasp.linear().col(1);
+    std::ostringstream at;
+    at.precision(3);
+    at << "grasp_generator.antipodal: the plan at (" << t.x() << ", " << t.y() << ", " << t.z() << ") approach ("
+       << a.x() << ", " << a.y() << ", " << a.z() << ") closing (" << y.x() << ", " << y.y() << ", " << y.z()
+       << ") opening " << std::lround(out.plan->width * 1000) << " mm, score " << out.plan->score;
+    ctx.log(LogLevel::Debug, at.str());
   } else if (out.grasps.empty()) {
     why << "no collision-free grasp on the target surface (" << geometry.str() << "; " << s.seeds << " seeds, "
         << s.pairs << " antipodal pairs, " << s.one_sided << " seeds with an axis to an unobserved far side; poses "
