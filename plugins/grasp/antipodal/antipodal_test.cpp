@@ -41,16 +41,22 @@ void lifts_in_nine_of_ten(const std::string& scene) {
 
 TEST(Antipodal, LiftsACylinder) { lifts_in_nine_of_ten("single_cylinder.yaml"); }
 
-// KNOWN FAILURES (issue 11, open), measured with this build: the box lifts in 8
-// of 10 (the driver's 1 cm map refuses the approach of fingers the 3 mm local map
-// cleared, or every straight-down closing meets a face outside the cone); the
-// ball in 0 (planned every time, but the driver's 1 cm map refuses the fingers'
-// approach the local map cleared); the mug by its handle in 6 (3 more lift it by
-// its body); the pear in 0 (abstains: too few collision-free antipodal poses).
+TEST(Antipodal, LiftsABox) { lifts_in_nine_of_ten("single_box.yaml"); }
+TEST(Antipodal, LiftsASphere) { lifts_in_nine_of_ten("single_sphere.yaml"); }
+
+// KNOWN FAILURES (issue 11, open), measured with this build (seeds 1-10):
+// - the mug by its handle lifts in 7 (3 more lift it by its body): the grasps
+//   close across the handle and the body's wall beside it (a pair marched through
+//   the unobserved gap between them, or a rim pinch at the handle's root), and
+//   that wall lies within r = 3 cm of p* on the handle, so it counts as target
+//   surface; counting only the surface each finger meets first made it 2 of 10.
+// - the pear in 0 (abstains every time): of ~660 seeds per call only 0-4 give an
+//   antipodal pair (300-400 axes reach a far side never observed, the rest meet
+//   it outside the 20 deg cone), and the straight-down extent grasps are
+//   rejected for side faces outside the cone (8-14 of 20) or another component
+//   between the fingers (4-17), after both refinement views.
 // Run with --gtest_also_run_disabled_tests; BCSE_GRASP_TEST_OUT=<dir> writes the
 // grasps_<n>.png pictures of the last trial there.
-TEST(Antipodal, DISABLED_LiftsABox) { lifts_in_nine_of_ten("single_box.yaml"); }
-TEST(Antipodal, DISABLED_LiftsASphere) { lifts_in_nine_of_ten("single_sphere.yaml"); }
 TEST(Antipodal, DISABLED_LiftsAMugByItsHandle) { lifts_in_nine_of_ten("single_mug.yaml"); }
 TEST(Antipodal, DISABLED_LiftsThePearMesh) { lifts_in_nine_of_ten("single_pear.yaml"); }
 

@@ -1,10 +1,11 @@
 // Benchmarks of grasp_generator.antipodal (Google Benchmark):
 //   BM_Sample: the sampler alone (virtual views, normals, antipodal pairs,
-//     collision and association checks, NMS) on a single can; items = pooled candidates.
+//     collision checks on both maps, association, NMS) on a single can; items = pooled candidates.
 //   BM_GraspStage/<scene>: the whole generate() with the driver's motion checks in
 //     rank order until the first feasible grasp (no refinement), on the clutter
 //     test scene (a can partly hidden by its neighbours) and the default scene's cup.
 // Run: build/plugins/grasp/antipodal/bench_grasp_antipodal --benchmark_min_time=1
+#include "search_map_clearance.hpp"
 #include "test_episode.hpp"
 
 #include <benchmark/benchmark.h>
@@ -16,7 +17,13 @@ static void BM_Sample(benchmark::State& state) {
   Episode e("single_cylinder.yaml", 1);
   WithRobot ctx(e.grasp_h.context(), nullptr);
   e.grasps.generate({*e.map, e.p_star, nullptr, &e.frame, false}, ctx);  // builds the fine map
-  const grasp::LocalGeometry geo{*e.map, e.grasps.fine_map(), CollisionPolicy{e.map->bounds(), false}};
+  grasp::LocalGeometry geo{*e.map, e.grasps.fine_map(), CollisionPolicy{e.map->bounds(), false}};
+  // As generate() sees it: resting unknown cells and the search map's clearance.
+  const VoxelGrid grid = e.map->grid();
+  geo.rest_lattice = grid.lattice;
+  geo.resting = resting_unknown(grid, 0.03);
+  const auto search = grasp::SearchMapClearance::of(*e.map, geo.policy, geo.resting, 0.005, 0.08);
+  geo.search = &search;
   grasp::SamplerOptions o;
   std::int64_t candidates = 0;
   for (auto _ : state) {
