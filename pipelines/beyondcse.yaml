@@ -2,7 +2,10 @@
 # perception (video reasoning, then, when the target is hidden, a TSDF map, an
 # event-prior belief over the admissible workspace Omega, feasible belief-guided
 # views scored by Eq. 5, executed, integrated, Point on every new view, Eq. 6
-# updates), the same grasp stack as the main job.
+# updates), the same grasp stack as the main job: grasp validation by
+# grasp_generator.antipodal in the sub-program grasp_target (a feasible plan, a
+# target-centred refinement view that counts against view_budget, or abstention
+# with its reason). ablations/topdown_grasps.yaml keeps grasp.topdown.
 #
 # The event track P is recovered from the history by video reasoning (the
 # sub-program `recover`: Point on past frames, recent to early, tracker.lk
@@ -35,7 +38,7 @@ stages:
   grasp_metric:
     plugin: metric.grasp
   grasps:
-    plugin: grasp.topdown
+    plugin: grasp_generator.antipodal
   mapping:
     plugin: mapping.tsdf
   tracker:                              # past-track recovery (sub-program recover)
@@ -67,6 +70,12 @@ stages:
   not_moved:
     plugin: std.text
     params: {text: "the arm could not take the best view"}
+  no_grasp:
+    plugin: std.text
+    params: {text: "grasp validation ended without a plan"}
+  not_refined:
+    plugin: std.text
+    params: {text: "abstain: the arm could not take the refinement view"}
 # Past-track recovery (the paper's Video Reasoning for a hidden target): sampled
 # past frames, most recent first; a candidate Point finds is tracked through the
 # whole history at its full frame rate; a track still seen at the end is not the
@@ -125,19 +134,45 @@ subprograms:
                             in: {tracks: cut, video: video}
                             out: {track: track, valid: recovered}
                           - set: {from_frame: k}
-  grasp_target:                         # the grasp at p*: pipelines/beyondcse_antipodal.yaml replaces it
+  grasp_target:                         # grasp validation: a feasible plan, a refinement view (counts as a view) or abstention;
+                                        # ablations/topdown_grasps.yaml replaces it
     in: {map: Map, point: Point3, frame: RgbdFrame, views: int, view_budget: int}
     out: {views: int, success: bool, reason: string, collision: bool}
     do:
-      - call: grasps.propose            # grasps
-        in: {point: point}
-      # Planned without the map: under the shared collision policy the unknown
-      # space above a target seen from one view blocks the top-down gripper
-      # (with the map, the pre-grasp of every default-scene query is refused);
-      # the antipodal sub-program plans on the map. Execution still stops on contact.
-      - call: robot.grasp               # lifted, reason, collision
-        in: {grasps: grasps}
-      - call: grasp_metric.check        # success, grasped
+      - set: {success: false, collision: false, grasp_done: false}
+      - call: no_grasp.get
+        out: {value: reason}
+      - loop: grasp_validation
+        budget: 4
+        until: grasp_done or collision
+        do:
+          - set: {may_refine: views < view_budget}
+          - call: grasps.generate         # grasps, plan, feasible, refine, view, complete, reason
+            in: {target: point, frame: frame, may_refine: may_refine}
+          - if: feasible
+            then:
+              - set: {grasp_done: true}
+              - call: robot.grasp         # lifted, reason, collision
+                in: {grasps: plan, map: map}
+              - call: grasp_metric.check  # success, grasped
+            else:
+              - if: refine
+                then:
+                  - call: robot.move_camera   # the target-centred refinement view
+                    in: {view: view, map: map}
+                    out: {moved: refined, reason: move_reason}
+                  - if: refined
+                    then:
+                      - set: {views: views + 1}
+                      - call: robot.observe   # frame
+                      - call: mapping.integrate
+                        in: {frame: frame}
+                    else:
+                      - set: {grasp_done: true}
+                      - call: not_refined.get
+                        out: {value: reason}
+                else:
+                  - set: {grasp_done: true}  # abstain: reason says why
 program:
   - set: {views: 0, collision: false, localized: false}
   - call: robot.history                 # video, initial

@@ -4,7 +4,8 @@
 # ranked by the rear-side information gain through the TSDF
 # (view_scorer.breyer_ig, which drops views gaining under 10 voxels: the search
 # stops when none is left). No belief, no event history. The same reasoner and
-# grasp stack as the method, the same view budget (the view_budget param).
+# grasp stack as the method (grasp_generator.antipodal, associating the target
+# surface inside the true box), the same view budget (the view_budget param).
 # Breyer et al.'s code applies the 10-voxel stop only after 12 views, like its
 # 80-view limit counted in 4 Hz frames along a continuous path; here views are
 # discrete and share the budget of 8, so the stop applies from the first view.
@@ -29,7 +30,7 @@ stages:
   grasp_metric:
     plugin: metric.grasp
   grasps:
-    plugin: grasp.topdown
+    plugin: grasp_generator.antipodal
   mapping:
     plugin: mapping.tsdf
   views:
@@ -54,6 +55,51 @@ stages:
   not_moved:
     plugin: std.text
     params: {text: "the arm could not take the best view"}
+  no_grasp:
+    plugin: std.text
+    params: {text: "grasp validation ended without a plan"}
+  not_refined:
+    plugin: std.text
+    params: {text: "abstain: the arm could not take the refinement view"}
+subprograms:
+  grasp_target:                         # the method's grasp validation, associated inside the given box
+    in: {map: Map, point: Point3, frame: RgbdFrame, box: OrientedBox3, views: int, view_budget: int}
+    out: {views: int, success: bool, reason: string, collision: bool}
+    do:
+      - set: {success: false, collision: false, grasp_done: false}
+      - call: no_grasp.get
+        out: {value: reason}
+      - loop: grasp_validation
+        budget: 4
+        until: grasp_done or collision
+        do:
+          - set: {may_refine: views < view_budget}
+          - call: grasps.generate         # grasps, plan, feasible, refine, view, complete, reason
+            in: {target: point, box: box, frame: frame, may_refine: may_refine}
+          - if: feasible
+            then:
+              - set: {grasp_done: true}
+              - call: robot.grasp         # lifted, reason, collision
+                in: {grasps: plan, map: map}
+              - call: grasp_metric.check  # success, grasped
+            else:
+              - if: refine
+                then:
+                  - call: robot.move_camera   # the target-centred refinement view
+                    in: {view: view, map: map}
+                    out: {moved: refined, reason: move_reason}
+                  - if: refined
+                    then:
+                      - set: {views: views + 1}
+                      - call: robot.observe   # frame
+                      - call: mapping.integrate
+                        in: {frame: frame}
+                    else:
+                      - set: {grasp_done: true}
+                      - call: not_refined.get
+                        out: {value: reason}
+                else:
+                  - set: {grasp_done: true}  # abstain: reason says why
 
 program:
   - set: {views: 0, collision: false, localized: false}
@@ -77,6 +123,8 @@ program:
         in: {frame: initial}
   - call: mapping.create                # map M_0 from the initial view
     in: {frame: initial}
+  - call: true_box.get                  # the baseline is given the true box (ground-truth door)
+    out: {box: true_box}
   - if: visible
     then:
       - call: lift.lift                 # point (p*), valid
@@ -85,16 +133,13 @@ program:
         out: {inside: localized}
       - if: valid
         then:
-          - call: grasps.propose
-          - call: robot.grasp           # lifted, reason, collision
-          - call: grasp_metric.check    # success, grasped
+          - run: grasp_target           # views, success, reason, collision
+            in: {point: point, frame: initial, box: true_box, views: views, view_budget: view_budget}
         else:
           - set: {success: false}
           - call: no_point.get
             out: {value: reason}
     else:
-      - call: true_box.get              # the baseline is given the true box (ground-truth door)
-        out: {box: true_box}
       - set: {success: false, stop: false}
       - call: not_found.get
         out: {value: reason}
@@ -143,9 +188,8 @@ program:
                             out: {inside: localized}
                           - if: valid
                             then:
-                              - call: grasps.propose
-                              - call: robot.grasp
-                              - call: grasp_metric.check
+                              - run: grasp_target
+                                in: {point: point, frame: frame, box: true_box, views: views, view_budget: view_budget}
                             else:
                               - call: no_point.get
                                 out: {value: reason}
