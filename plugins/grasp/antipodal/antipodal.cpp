@@ -182,14 +182,14 @@ GraspProposal Antipodal::generate(const GraspRequest& req, Context& ctx) {
   }
 
   LocalGeometry geo{req.map, fine_.get(), CollisionPolicy{req.map.bounds(), false}};
+  const VoxelGrid grid = req.map.grid();
   if (rest_overhang_ >= 0) {  // the driver's rule (robot_driver.sim's rest_overhang): the same cells block
-    const VoxelGrid grid = req.map.grid();
     geo.rest_lattice = grid.lattice;
     geo.resting = resting_unknown(grid, rest_overhang_);
   }
   // The search map's cells as the driver plans the approach against them.
   const SearchMapClearance search =
-      SearchMapClearance::of(req.map, geo.policy, geo.resting, planning_padding_, approach_distance_);
+      SearchMapClearance::of(grid, geo.policy, geo.resting, planning_padding_, approach_distance_);
   geo.search = &search;
   last_ = sample_grasps(geo, p, req.box, gripper_, options_, seed_ ^ (0x9E37ull * calls_));
   const SampleResult& s = last_;

@@ -2,12 +2,15 @@
 // backend are loaded as the shipped modules; the test plays the reasoner (p* is
 // the target's visible pixel nearest its mask's middle, lifted with depth) and
 // the program (plan -> grasp, refine -> move, observe, integrate, regenerate).
+#include "search_map_clearance.hpp"
 #include "test_episode.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
+#include <numbers>
 #include <unistd.h>
 
 using namespace bcse;
@@ -165,4 +168,37 @@ TEST(Antipodal, WritesTheEpisodePicture) {
   EXPECT_TRUE(fs::exists(out / "grasps_1.png"));
   EXPECT_GT(fs::file_size(out / "grasps_1.png"), 1000u);
   fs::remove_all(out);
+}
+
+// The search map as the driver plans against it: a blocking cell is a full
+// voxel cube, and a box nearer to it than the padding is blocked.
+TEST(SearchMapClearance, ACellCubeBlocksWithinThePaddingUnlessBetweenTheFingers) {
+  grasp::SearchMapClearance m;
+  m.lattice.origin = Vec3::Zero();
+  m.lattice.voxel = 0.01;
+  m.lattice.nx = m.lattice.ny = m.lattice.nz = 20;
+  m.blocking.assign(m.lattice.size(), 0);
+  m.blocking[std::size_t(m.lattice.index(10, 10, 10))] = 1;  // cube [0.10, 0.11]^3
+  m.padding = 0.005;
+  OrientedBox3 b;
+  b.extents = Vec3::Constant(0.01);
+  b.center = Vec3(0.105, 0.105, 0.11 + 0.005 + 0.004);  // 4 mm above the cube's top face
+  EXPECT_TRUE(m.box_blocked(b, nullptr));
+  b.center.z() = 0.11 + 0.005 + 0.006;  // 6 mm above: clear of the 5 mm padding
+  EXPECT_FALSE(m.box_blocked(b, nullptr));
+  b.center.z() = 0.105;  // inside the cube, but the cell's centre is in the ignored region
+  OrientedBox3 ignore;
+  ignore.center = m.lattice.center(10, 10, 10);
+  ignore.extents = Vec3::Constant(0.002);
+  EXPECT_FALSE(m.box_blocked(b, &ignore));
+  EXPECT_TRUE(m.box_blocked(b, nullptr));
+  // A box turned 45 deg about z, its vertical edge facing the cube's face: 3 mm
+  // off, blocked; 9 mm off, clear (growing the box by the padding errs on
+  // refusing only near its edges and corners).
+  b.rotation = Eigen::AngleAxisd(std::numbers::pi / 4, Vec3::UnitZ()).toRotationMatrix();
+  const double edge = 0.005 * std::sqrt(2.0);  // centre to edge
+  b.center = Vec3(0.11 + edge + 0.003, 0.105, 0.105);
+  EXPECT_TRUE(m.box_blocked(b, nullptr));
+  b.center.x() = 0.11 + edge + 0.009;
+  EXPECT_FALSE(m.box_blocked(b, nullptr));
 }

@@ -22,7 +22,7 @@ static void BM_Sample(benchmark::State& state) {
   const VoxelGrid grid = e.map->grid();
   geo.rest_lattice = grid.lattice;
   geo.resting = resting_unknown(grid, 0.03);
-  const auto search = grasp::SearchMapClearance::of(*e.map, geo.policy, geo.resting, 0.005, 0.08);
+  const auto search = grasp::SearchMapClearance::of(grid, geo.policy, geo.resting, 0.005, 0.08);
   geo.search = &search;
   grasp::SamplerOptions o;
   std::int64_t candidates = 0;

@@ -6,13 +6,12 @@
 
 namespace bcse::grasp {
 
-SearchMapClearance SearchMapClearance::of(const Map& map, const CollisionPolicy& policy,
+SearchMapClearance SearchMapClearance::of(const VoxelGrid& grid, const CollisionPolicy& policy,
                                           const std::vector<char>& resting, double padding,
                                           double approach_distance) {
   SearchMapClearance out;
   out.padding = padding;
   out.approach_distance = approach_distance;
-  const VoxelGrid grid = map.grid();
   out.lattice = grid.lattice;
   if (grid.cells.size() != grid.lattice.size()) return out;
   out.blocking.assign(grid.cells.size(), 0);

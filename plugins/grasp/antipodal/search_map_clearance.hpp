@@ -23,9 +23,9 @@ struct SearchMapClearance {
   double padding = 0.005;      ///< the driver's safety distance (robot_driver.sim's scene_padding)
   double approach_distance = 0.08;  ///< the driver's pre-grasp offset back along the approach
 
-  /// Blocking cells of `map` under `policy` (unknown cells only where `resting`
+  /// Blocking cells of the search map's `grid` under `policy` (unknown cells only where `resting`
   /// flags them, when it is not empty), as robot::map_obstacles selects them.
-  static SearchMapClearance of(const Map& map, const CollisionPolicy& policy, const std::vector<char>& resting,
+  static SearchMapClearance of(const VoxelGrid& grid, const CollisionPolicy& policy, const std::vector<char>& resting,
                                double padding, double approach_distance);
   bool empty() const { return blocking.empty(); }
 
