@@ -199,10 +199,7 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
       label[i] = Other;
     }
   std::vector<bool> is_target(pooled->size(), false);
-  if (box) {
-    for (std::size_t i : above_index)
-      if (box->contains(P(i))) label[i] = TargetObject, is_target[i] = true;
-  } else if (!above->empty()) {
+  if (!above->empty()) {
     pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
     tree->setInputCloud(above);
     pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
@@ -220,6 +217,19 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
     for (std::size_t c = 0; c < clusters.size(); ++c)
       if (int(clusters[c].indices.size()) < o.min_cluster)
         for (int i : clusters[c].indices) label[above_index[static_cast<std::size_t>(i)]] = Plane;
+    if (box) {
+      // Target surface: inside the box. Its object: every component with surface
+      // inside the box (its points just outside the box are not a neighbour).
+      std::vector<char> boxed(clusters.size(), 0);
+      for (std::size_t j = 0; j < above->size(); ++j)
+        if (label[above_index[j]] != Plane && box->contains(P(above_index[j]))) boxed[std::size_t(cluster_of[j])] = 1;
+      for (std::size_t j = 0; j < above->size(); ++j) {
+        const std::size_t i = above_index[j];
+        if (label[i] == Plane || !boxed[std::size_t(cluster_of[j])]) continue;
+        label[i] = TargetObject;
+        is_target[i] = box->contains(P(i));
+      }
+    }
     std::vector<int> nn;
     std::vector<float> d2;
     const pcl::PointXYZ q(float(p_star.x()), float(p_star.y()), float(p_star.z()));
@@ -229,7 +239,7 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
       const int c = cluster_of[static_cast<std::size_t>(nn[std::size_t(k)])];
       if (int(clusters[std::size_t(c)].indices.size()) >= o.min_cluster) tc = c;
     }
-    if (tc >= 0) {
+    if (!box && tc >= 0) {
       for (std::size_t j = 0; j < above->size(); ++j)
         if (cluster_of[j] == tc) {
           const std::size_t i = above_index[j];
