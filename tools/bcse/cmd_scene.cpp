@@ -63,10 +63,12 @@ Command add_scene_command(CLI::App& app) {
                 world::SceneAcceptor accept;
 #ifdef BCSE_HAVE_REACH
                 if (!o->no_reach) {
-                  accept = [](const std::filesystem::path& f) -> std::string {
+                  accept = [kind](const std::filesystem::path& f) -> std::string {
                     reach::ReachOptions ro;
-                    // The plain check (pose, grasp, >= 3 views): the roofless heavy design does not
-                    // meet the --heavy criteria yet (world/README.md), `scene check --heavy` measures them.
+                    // The plain check (pose, grasp, >= 3 views); heavy_occlusion scenes also the
+                    // heavy criteria (`scene check --reach --heavy`).
+                    ro.heavy = kind == world::SceneKind::HeavyOcclusion;
+                    ro.hemisphere_views = ro.heavy ? 100 : 0;
                     const auto r = reach::check_scene_reach(f, ro);
                     std::cerr << reach::format_reach(r);
                     if (!r.observation_ok) return r.observation_reason;

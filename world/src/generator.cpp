@@ -13,6 +13,7 @@
 #include <random>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace bcse::world {
 
@@ -330,39 +331,41 @@ class Builder {
     query_about(2, false, false);
   }
 
+  // A body placed with its centre height, so that it stands on the table and never rests on a
+  // neighbour it touches (bodies without z rest on whatever lies under their footprint).
+  void board(const std::string& name, const char* type, double x, double y, double z, double sx, double sy, double sz,
+             int material) {
+    std::ostringstream s;
+    s << "type: " << type << ", size: [" << sx << ", " << sy << ", " << sz << "], position: [" << x << ", " << y << ", "
+      << z << "], material: " << occluder_material(material);
+    occluder(name, s.str(), x, y, 0.5 * sx, 0.5 * sy);
+  }
+
   void heavy() {
-    // No roof: a roof that hides the target from above also blocks the top-down grasp, and this
-    // arm's side grasps need the grasp 8 cm or more above the table (link6 meets the table).
-    // The target stands behind one of two walls across the view (the arm reaches in over the gap
-    // between them, as in occluded scenes), boxed in by a board on the outer side, a crate behind
-    // and a basket behind the board; few views look in.
-    const double h = std::round(r_.uniform(0.2, 0.22) * 100) / 100;
-    const double xw = std::round(r_.uniform(0.30, 0.32) * 100) / 100;
-    const double side = r_.index(2) ? 1.0 : -1.0;
+    // A tall cabinet around the target: a roof 0.6 m up hides it from above yet clears the arm
+    // over a top-down grasp and its lift (the grasp the method uses); tall sides and back; a low
+    // front board hides it from the observation pose. The arm reaches in over the front board,
+    // its forearm passing about 0.11 m to the +y side of the target (the wrist's offsets), so the
+    // +y side starts behind that, and the wrist's link6 swings 0.1 m to -y in the grasp closing
+    // along x, so the -y side stands wider. Only views from the front, steeply over the board,
+    // look in. Figures: world/README.md.
+    const double xt = std::round(r_.uniform(0.39, 0.41) * 1000) / 1000, yt = std::round(r_.uniform(-0.11, -0.09) * 1000) / 1000;
+    const double H = 0.65, hs = H - 0.01, hb = 0.35, hf = 0.2, df = 0.075, dl = 0.09, dr = 0.125, db = 0.1, l0 = -0.05;
     const int m = static_cast<int>(seed_);
-    wall("wall_left", xw, 0.12, 0.16, h, m);
-    wall("wall_right", xw + 0.01, -0.12, 0.16, h, m + 1);
-    const double xt = xw + (side > 0 ? 0 : 0.01) + 0.105, yt = side * 0.12;
-    {  // the outer board, from the wall to just past the target
-      const double len = 0.17, bx = xt - 0.105 + 0.5 * len, by = yt + side * 0.11;
+    // Sides from the front board's outer face to the back's inner one, the boards between them.
+    const double yc = yt + 0.5 * (dl - dr), x0 = xt - df - 0.01, x1 = xt + db - 0.01, xl = xt + l0;
+    board("cabinet_back", "wall", xt + db, yc, 0.5 * hb, 0.02, dl + dr + 0.02, hb, m);
+    board("cabinet_left", "box", 0.5 * (xl + x1), yt + dl, 0.5 * hs, x1 - xl, 0.02, hs, m + 1);
+    board("cabinet_left_low", "box", 0.5 * (x0 + xl), yt + dl, 0.5 * hf, xl - x0, 0.02, hf, m + 1);
+    board("cabinet_right", "box", 0.5 * (x0 + x1), yt - dr, 0.5 * hs, x1 - x0, 0.02, hs, m + 1);
+    board("cabinet_front", "wall", xt - df, yc, 0.5 * hf, 0.02, dl + dr - 0.02, hf, m + 2);
+    board("cabinet_roof", "box", xt + 0.5 * (db - df), yc, H, df + db + 0.04, dl + dr + 0.04, 0.02, m);
+    {  // clutter beside the cabinet: a crate on its +y side, behind the arm's way in
       std::ostringstream b;
-      b << "type: box, size: [" << len << ", 0.02, " << h - 0.02 << "], position: [" << bx << ", " << by
-        << "], material: " << occluder_material(m + 1);
-      occluder("board", b.str(), bx, by, 0.5 * len, 0.01);
-    }
-    {  // a crate behind the target
-      std::ostringstream b;
-      const double bx = xt + 0.11, by = yt + side * 0.02;
-      b << "type: box, size: [0.07, 0.1, 0.2], yaw: " << std::round(r_.uniform(-10, 10)) << ", position: [" << bx << ", "
-        << by << "], material: " << occluder_material(m + 2);
-      occluder("crate", b.str(), bx, by, 0.05, 0.06);
-    }
-    {  // a basket behind the board, clutter in the views from the outer side
-      std::ostringstream b;
-      const double bx = xt + 0.05, by = yt + side * 0.19;
-      b << "type: basket, size: [0.12, 0.1, 0.12], thickness: 0.006, position: [" << bx << ", " << by
-        << "], material: " << occluder_material(m + 3);
-      occluder("basket", b.str(), bx, by, 0.06, 0.05);
+      const double bx = xt + 0.06, by = yt + dl + 0.1;
+      b << "type: box, size: [0.08, 0.12, 0.16], yaw: " << std::round(r_.uniform(-10, 10)) << ", position: [" << bx << ", "
+        << by << "], material: " << occluder_material(m + 3);
+      occluder("crate", b.str(), bx, by, 0.05, 0.07);
     }
     const std::vector<std::string> small{"ball", "can", "block", "pear"};
     const std::string k = small[r_.index(4)];
@@ -426,12 +429,14 @@ class Builder {
   std::vector<Eigen::Vector2d> taken_;
 };
 
-// Can some camera on a ring around the target see it? (So a search can succeed.)
-bool seen_from_some_view(World& w, const TargetTruth& t) {
+// Can some camera on a ring around the target see it? (So a search can succeed.) `steep` adds
+// rings at 65 and 75 deg: a target in a cabinet shows only over its front board.
+bool seen_from_some_view(World& w, const TargetTruth& t, bool steep) {
   RenderOptions o;
   o.depth_noise = false;
   o.color = false;
-  for (double el : {15.0, 30.0, 50.0})
+  const std::vector<double> rings = steep ? std::vector<double>{15.0, 30.0, 50.0, 65.0, 75.0} : std::vector<double>{15.0, 30.0, 50.0};
+  for (double el : rings)
     for (int a = 0; a < 12; ++a) {
       const double az = 2 * M_PI * a / 12, e = el * M_PI / 180;
       const Vec3 eye = t.box.center + 0.45 * Vec3(std::cos(e) * std::cos(az), std::cos(e) * std::sin(az), std::sin(e));
@@ -482,9 +487,9 @@ std::filesystem::path generate_scene(std::uint64_t seed, SceneKind kind, const s
       if (want ? px < 60 : px > 0) ok = false, last_problem = q.id + " has " + std::to_string(px) + " pixels";
       if (!ok) break;
       const TargetTruth t = gt.target(q.id);
-      if (!want && !seen_from_some_view(world, t)) ok = false, last_problem = q.id + " is seen from no view";
-      // heavy_occlusion: hidden from the top view is not required (an open top keeps the target
-      // graspable top-down); `bcse scene check --reach --heavy` measures it.
+      if (!want && !seen_from_some_view(world, t, kind == SceneKind::HeavyOcclusion)) ok = false, last_problem = q.id + " is seen from no view";
+      // heavy_occlusion: the top view, the hemisphere share and the grasp are the arm's check
+      // (`bcse scene generate` passes `scene check --reach --heavy` as the acceptor).
       if (!ok) break;
     }
     if (!ok) continue;

@@ -28,6 +28,24 @@ Pose interpolate(const Pose& a, const Pose& b, double s) {
   return T;
 }
 
+// Does the segment a-b (xy) pass within `margin` of the box's footprint? (Slab test.)
+bool segment_meets_box_xy(const Vec3& a, const Vec3& b, const Eigen::AlignedBox3d& box, double margin) {
+  double t0 = 0, t1 = 1;
+  for (int i = 0; i < 2; ++i) {
+    const double lo = box.min()[i] - margin, hi = box.max()[i] + margin, d = b[i] - a[i];
+    if (std::abs(d) < 1e-12) {
+      if (a[i] < lo || a[i] > hi) return false;
+      continue;
+    }
+    double u = (lo - a[i]) / d, v = (hi - a[i]) / d;
+    if (u > v) std::swap(u, v);
+    t0 = std::max(t0, u);
+    t1 = std::min(t1, v);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 History World::play_history(const HistoryOptions& opt) {
@@ -108,11 +126,44 @@ History World::play_history(const HistoryOptions& opt) {
       Pd = detail::resting_pose(*physics_, body, Rz * R0, ev.to->x(), ev.to->y(), detail::Footprint::CentreAndCorners,
                                 ev.action == "move" ? 0.002 : 0.004);
     }
-    // Carry above everything else so the path is free.
+    // Under a roof (a shelf board) the object goes in sideways through a free side.
+    const Eigen::AlignedBox3d boxd = detail::world_bounds(body, Pd);
+    const Vec3 cd = boxd.center();
+    const bool roofed = !physics_->ray_test_all(Vec3(cd.x(), cd.y(), boxd.max().z() + 0.002), Vec3(cd.x(), cd.y(), 2.0)).empty();
+    std::optional<Vec3> side;
+    double entry = 0;  // height over the rest pose at which the object goes in sideways
+    if (roofed) {
+      // At the rest height first; where walls close every side there (a cabinet with a low front
+      // board), higher up, over the board and under the roof.
+      const double roof = physics_->ray_test(Vec3(cd.x(), cd.y(), boxd.max().z() + 0.002), Vec3(cd.x(), cd.y(), 2.0))->point.z();
+      for (double dz = 0; !side && boxd.max().z() + dz + 0.01 < roof; dz += 0.02) {
+        const Vec3 c = cd + Vec3(0, 0, dz), up(0, 0, 0.45 * boxd.sizes().z());
+        if (dz > 0 && physics_->ray_test(c + up, cd)) continue;  // the drop to the rest pose must be free
+        for (const Vec3& dir : {Vec3(0, -1, 0), Vec3(0, 1, 0), Vec3(-1, 0, 0), Vec3(1, 0, 0)}) {
+          const Vec3 out = c + 0.3 * dir;
+          const bool path_free = !physics_->ray_test(c, out) && !physics_->ray_test(c + (dz > 0 ? 1.0 : 0.4 / 0.45) * up, out + (dz > 0 ? 1.0 : 0.4 / 0.45) * up) &&
+                                 (dz == 0 || !physics_->ray_test(c - up, out - up));
+          const bool open_above = physics_->ray_test_all(Vec3(out.x(), out.y(), boxd.max().z() + dz + 0.002), Vec3(out.x(), out.y(), 2.0)).empty();
+          if (path_free && open_above) {
+            side = 0.3 * dir;
+            entry = dz;
+            break;
+          }
+        }
+      }
+    }
+    // Carry above everything else so the path is free; when the object goes in higher up under a
+    // roof (a cabinet), above what lies along its way to the entry only, so it is not carried
+    // over the roof and out of the camera's view.
     double top = 0;
+    const Vec3 from_xy(box0.center().x(), box0.center().y(), 0), to_xy(cd.x() + (side ? side->x() : 0), cd.y() + (side ? side->y() : 0), 0);
+    const double reach = 0.5 * std::hypot(box0.sizes().x(), box0.sizes().y()) + 0.05;
     for (std::size_t b = 0; b < scene_.bodies.size(); ++b)
-      if (static_cast<int>(b) != obj && b != 0)
-        top = std::max(top, detail::world_bounds(scene_.bodies[b], physics_->pose(static_cast<int>(b))).max().z());
+      if (static_cast<int>(b) != obj && b != 0) {
+        const Eigen::AlignedBox3d bb = detail::world_bounds(scene_.bodies[b], physics_->pose(static_cast<int>(b)));
+        if (entry > 0 && !segment_meets_box_xy(from_xy, to_xy, bb, reach)) continue;
+        top = std::max(top, bb.max().z());
+      }
     const double lift_dz = ev.action == "move" ? 0.015 : std::max(0.06, top + 0.04 - box0.min().z());
 
     // While carrying, the object follows key poses and the hand sits on top of it.
@@ -151,30 +202,21 @@ History World::play_history(const HistoryOptions& opt) {
     move_hand(H_rest, H_pre, 0.5);
     move_hand(H_pre, H_grasp, 0.25);
     carry(P0, O_lift, 0.3);
-    // Under a roof (a shelf board) the object goes in sideways through a free side.
-    const Eigen::AlignedBox3d boxd = detail::world_bounds(body, Pd);
-    const Vec3 cd = boxd.center();
-    const bool roofed = !physics_->ray_test_all(Vec3(cd.x(), cd.y(), boxd.max().z() + 0.002), Vec3(cd.x(), cd.y(), 2.0)).empty();
-    std::optional<Vec3> side;
-    if (roofed) {
-      for (const Vec3& dir : {Vec3(0, -1, 0), Vec3(0, 1, 0), Vec3(-1, 0, 0), Vec3(1, 0, 0)}) {
-        const Vec3 out = cd + 0.3 * dir;
-        const bool path_free = !physics_->ray_test(cd, out) && !physics_->ray_test(cd + Vec3(0, 0, 0.4 * boxd.sizes().z()), out + Vec3(0, 0, 0.4 * boxd.sizes().z()));
-        const bool open_above = physics_->ray_test_all(Vec3(out.x(), out.y(), boxd.max().z() + 0.002), Vec3(out.x(), out.y(), 2.0)).empty();
-        if (path_free && open_above) {
-          side = 0.3 * dir;
-          break;
-        }
-      }
-    }
     if (side) {
-      Pose O_side = Pd;
+      Pose O_in = Pd;
+      O_in.translation().z() += entry;
+      Pose O_side = O_in;
       O_side.translation() += *side;
       Pose O_side_up = O_side;
-      O_side_up.translation().z() = O_above.translation().z();
+      O_side_up.translation().z() = std::max(O_above.translation().z(), O_side.translation().z());
       carry(O_lift, O_side_up, 0.6);
       carry(O_side_up, O_side, 0.3);
-      carry(O_side, Pd, 0.4);
+      if (entry > 0) {
+        carry(O_side, O_in, 0.4);
+        carry(O_in, Pd, 0.3);
+      } else {
+        carry(O_side, Pd, 0.4);
+      }
     } else {
       carry(O_lift, O_above, 0.6);
       carry(O_above, Pd, 0.3);
