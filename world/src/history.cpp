@@ -137,12 +137,15 @@ History World::play_history(const HistoryOptions& opt) {
       // board), higher up, over the board and under the roof.
       const double roof = physics_->ray_test(Vec3(cd.x(), cd.y(), boxd.max().z() + 0.002), Vec3(cd.x(), cd.y(), 2.0))->point.z();
       for (double dz = 0; !side && boxd.max().z() + dz + 0.01 < roof; dz += 0.02) {
-        const Vec3 c = cd + Vec3(0, 0, dz), up(0, 0, 0.45 * boxd.sizes().z());
-        if (dz > 0 && physics_->ray_test(c + up, cd)) continue;  // the drop to the rest pose must be free
+        // At the rest height the rays of before (centre, 0.4 of the height up); higher up the
+        // object's top and bottom with 5 mm to spare, and the drop to the rest pose free.
+        const Vec3 c = cd + Vec3(0, 0, dz), half(0, 0, 0.5 * boxd.sizes().z() + 0.005);
+        if (dz > 0 && physics_->ray_test(c + half, cd)) continue;
         for (const Vec3& dir : {Vec3(0, -1, 0), Vec3(0, 1, 0), Vec3(-1, 0, 0), Vec3(1, 0, 0)}) {
           const Vec3 out = c + 0.3 * dir;
-          const bool path_free = !physics_->ray_test(c, out) && !physics_->ray_test(c + (dz > 0 ? 1.0 : 0.4 / 0.45) * up, out + (dz > 0 ? 1.0 : 0.4 / 0.45) * up) &&
-                                 (dz == 0 || !physics_->ray_test(c - up, out - up));
+          const Vec3 hi = dz > 0 ? half : Vec3(0, 0, 0.4 * boxd.sizes().z());
+          const bool path_free = !physics_->ray_test(c, out) && !physics_->ray_test(c + hi, out + hi) &&
+                                 (dz == 0 || !physics_->ray_test(c - half, out - half));
           const bool open_above = physics_->ray_test_all(Vec3(out.x(), out.y(), boxd.max().z() + dz + 0.002), Vec3(out.x(), out.y(), 2.0)).empty();
           if (path_free && open_above) {
             side = 0.3 * dir;

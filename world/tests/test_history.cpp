@@ -146,3 +146,39 @@ events:
   EXPECT_NEAR(block.translation().z(), 0.025, 0.004);
   EXPECT_NEAR(std::atan2(block.linear()(1, 0), block.linear()(0, 0)) * 180 / M_PI, 30.0, 3.0);
 }
+
+TEST(History, AnObjectGoesIntoACabinetOverItsFrontBoardAndUnderItsRoof) {
+  // The heavy_occlusion cabinet: roof 0.65 m up, walled on every side up to 0.2 m. Carried over
+  // everything, the block would pass down through the roof; it goes in over the front board.
+  const Scene s = parse_scene(R"(
+occluders:
+  - {name: back, type: wall, size: [0.02, 0.235, 0.35], position: [0.5, -0.1175, 0.175]}
+  - {name: left, type: box, size: [0.175, 0.02, 0.64], position: [0.4025, -0.01, 0.32]}
+  - {name: right, type: box, size: [0.175, 0.02, 0.64], position: [0.4025, -0.225, 0.32]}
+  - {name: front, type: wall, size: [0.02, 0.195, 0.2], position: [0.325, -0.1175, 0.1]}
+  - {name: roof, type: box, size: [0.215, 0.255, 0.02], position: [0.4125, -0.1175, 0.65]}
+objects:
+  - {name: block, type: box, size: [0.05, 0.05, 0.05], position: [0.2, 0.2]}
+events:
+  - {action: pick_and_place, object: block, to: [0.4, -0.1]}
+)", "inline.yaml", ".");
+  World w(s);
+  HistoryOptions o;
+  o.speed = 3.0;
+  o.render_video = false;
+  const History h = w.play_history(o);
+  for (const auto& m : test::event_outcome_problems(s, h)) ADD_FAILURE() << m;
+  const int block = s.find("block");
+  double highest = 0;
+  for (const auto& f : h.truth) {
+    const bcse::Vec3 p = f.poses[block].translation();
+    highest = std::max(highest, p.z() + 0.025);
+    // Over the front board (x 0.315-0.335 plus the block's half size) only above its top.
+    if (p.x() > 0.29 && p.x() < 0.36 && p.y() > -0.24 && p.y() < 0.0) {
+      EXPECT_GT(p.z() - 0.025, 0.2) << p.transpose();
+    }
+  }
+  EXPECT_LT(highest, 0.64);  // never over the roof's underside
+  EXPECT_NEAR(h.truth.back().poses[block].translation().x(), 0.4, 0.01);
+  EXPECT_NEAR(h.truth.back().poses[block].translation().z(), 0.025, 0.004);
+}
