@@ -367,12 +367,13 @@ class Builder {
         << by << "], material: " << occluder_material(m + 3);
       occluder("crate", b.str(), bx, by, 0.05, 0.07);
     }
-    const std::vector<std::string> small{"ball", "can", "block", "pear"};
-    const std::string k = small[r_.index(4)];
+    // Low targets only: a can (8-11 cm) shows over the front board from a third of the views.
+    const std::vector<std::string> small{"ball", "block", "pear"};
+    const std::string k = small[r_.index(3)];
     int c = r_.index(8);
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < 2; ++i) {  // in the observation camera's view, so the history shows the target
       Obj o = make_object(r_, k, kColours[c++ % 8], 0);
-      const auto p = spot(o.radius, 0.15, 0.27, -0.32, 0.32);
+      const auto p = spot(o.radius, 0.21, 0.28, -0.08, 0.14);
       o.x = p.x();
       o.y = p.y();
       objs_.push_back(o);
