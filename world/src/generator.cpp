@@ -367,9 +367,12 @@ class Builder {
         << by << "], material: " << occluder_material(m + 3);
       occluder("crate", b.str(), bx, by, 0.05, 0.07);
     }
-    // Low targets only: a can (8-11 cm) shows over the front board from a third of the views.
+    // Low targets only: a can (8-11 cm) shows over the front board from a third of the views. A
+    // pear lifted in none of 7 candidates (no top-down grasp clears the front board and the
+    // sides): an attempt that draws one is skipped (the draw stays, so seeds keep their scenes).
     const std::vector<std::string> small{"ball", "block", "pear"};
     const std::string k = small[r_.index(3)];
+    if (k == "pear") throw std::runtime_error("a pear in the cabinet has no feasible grasp");
     int c = r_.index(8);
     for (int i = 0; i < 2; ++i) {  // in the observation camera's view, so the history shows the target
       Obj o = make_object(r_, k, kColours[c++ % 8], 0);
