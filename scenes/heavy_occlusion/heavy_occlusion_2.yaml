@@ -5,17 +5,19 @@ fps: 15
 table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}
 camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0, 0]}
 occluders:
-  - {name: wall_left, type: wall, size: [0.02, 0.16, 0.2], position: [0.31, 0.12], material: {color: [70, 140, 130], color2: [40, 95, 90], texture: checker, scale: 0.02}}
-  - {name: wall_right, type: wall, size: [0.02, 0.16, 0.2], position: [0.32, -0.12], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
-  - {name: board, type: box, size: [0.17, 0.02, 0.18], position: [0.405, -0.23], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
-  - {name: crate, type: box, size: [0.07, 0.1, 0.2], yaw: -5, position: [0.535, -0.14], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
-  - {name: basket, type: basket, size: [0.12, 0.1, 0.12], thickness: 0.006, position: [0.475, -0.31], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: cabinet_back, type: wall, size: [0.02, 0.235, 0.35], position: [0.493, -0.1245, 0.175], material: {color: [70, 140, 130], color2: [40, 95, 90], texture: checker, scale: 0.02}}
+  - {name: cabinet_left, type: box, size: [0.14, 0.02, 0.64], position: [0.413, -0.017, 0.32], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
+  - {name: cabinet_left_low, type: box, size: [0.035, 0.02, 0.2], position: [0.3255, -0.017, 0.1], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
+  - {name: cabinet_right, type: box, size: [0.175, 0.02, 0.64], position: [0.3955, -0.232, 0.32], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
+  - {name: cabinet_front, type: wall, size: [0.02, 0.195, 0.2], position: [0.318, -0.1245, 0.1], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
+  - {name: cabinet_roof, type: box, size: [0.215, 0.255, 0.02], position: [0.4055, -0.1245, 0.65], material: {color: [70, 140, 130], color2: [40, 95, 90], texture: checker, scale: 0.02}}
+  - {name: crate, type: box, size: [0.08, 0.12, 0.16], yaw: -3, position: [0.453, 0.083], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
 objects:
-  - {name: red_block, type: box, size: [0.057, 0.057, 0.057], mass: 0.12, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: checker, scale: 0.015}, position: [0.176222, -0.142885], yaw: -166}
-  - {name: blue_block, type: box, size: [0.047, 0.047, 0.047], mass: 0.12, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: checker, scale: 0.015}, position: [0.198057, 0.101109], yaw: 124}
-  - {name: green_mug, type: mug, radius: 0.045, height: 0.083, thickness: 0.006, mass: 0.25, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: dots, scale: 0.015}, position: [0.166166, -0.284954], yaw: 112}
+  - {name: white_ball, type: sphere, radius: 0.024, mass: 0.1, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: checker, scale: 0.012}, position: [0.220623, 0.0714611], yaw: -111}
+  - {name: pink_ball, type: sphere, radius: 0.026, mass: 0.1, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: checker, scale: 0.012}, position: [0.217055, -0.0638588], yaw: 91}
+  - {name: red_flower, type: flower, length: 0.191, radius: 0.024, mass: 0.05, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: dots, scale: 0.008}, position: [0.164228, 0.308723], yaw: 125}
 events:
-  - {action: pick_and_place, object: red_block, to: [0.425, -0.12]}
-  - {action: pick_and_place, object: green_mug, to: [0.218, 0.31]}
+  - {action: pick_and_place, object: white_ball, to: [0.393, -0.107]}
+  - {action: pick_and_place, object: red_flower, to: [0.153, -0.271]}
 queries:
-  - {id: q1, instruction: "pick up the block that was moved first", target: red_block, expect: hidden}
+  - {id: q1, instruction: "pick up the ball that was moved first", target: white_ball, expect: hidden}

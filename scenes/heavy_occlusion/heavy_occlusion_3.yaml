@@ -5,17 +5,19 @@ fps: 15
 table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}
 camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0, 0]}
 occluders:
-  - {name: wall_left, type: wall, size: [0.02, 0.16, 0.22], position: [0.31, 0.12], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
-  - {name: wall_right, type: wall, size: [0.02, 0.16, 0.22], position: [0.32, -0.12], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
-  - {name: board, type: box, size: [0.17, 0.02, 0.2], position: [0.405, -0.23], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
-  - {name: crate, type: box, size: [0.07, 0.1, 0.2], yaw: -2, position: [0.535, -0.14], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
-  - {name: basket, type: basket, size: [0.12, 0.1, 0.12], thickness: 0.006, position: [0.475, -0.31], material: {color: [70, 140, 130], color2: [40, 95, 90], texture: checker, scale: 0.02}}
+  - {name: cabinet_back, type: wall, size: [0.02, 0.235, 0.35], position: [0.508, -0.1205, 0.175], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
+  - {name: cabinet_left, type: box, size: [0.14, 0.02, 0.64], position: [0.428, -0.013, 0.32], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
+  - {name: cabinet_left_low, type: box, size: [0.035, 0.02, 0.2], position: [0.3405, -0.013, 0.1], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
+  - {name: cabinet_right, type: box, size: [0.175, 0.02, 0.64], position: [0.4105, -0.228, 0.32], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
+  - {name: cabinet_front, type: wall, size: [0.02, 0.195, 0.2], position: [0.333, -0.1205, 0.1], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: cabinet_roof, type: box, size: [0.215, 0.255, 0.02], position: [0.4205, -0.1205, 0.65], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
+  - {name: crate, type: box, size: [0.08, 0.12, 0.16], yaw: -2, position: [0.468, 0.087], material: {color: [70, 140, 130], color2: [40, 95, 90], texture: checker, scale: 0.02}}
 objects:
-  - {name: orange_can, type: cylinder, radius: 0.03, height: 0.103, mass: 0.2, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: stripes, scale: 0.02}, position: [0.155818, -0.184244], yaw: 72}
-  - {name: purple_can, type: cylinder, radius: 0.03, height: 0.088, mass: 0.2, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: stripes, scale: 0.02}, position: [0.160062, 0.251666], yaw: 120}
-  - {name: white_mug, type: mug, radius: 0.045, height: 0.098, thickness: 0.006, mass: 0.25, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: dots, scale: 0.015}, position: [0.190612, 0.036903], yaw: 175}
+  - {name: green_ball, type: sphere, radius: 0.025, mass: 0.1, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: checker, scale: 0.012}, position: [0.259892, 0.102276], yaw: 25}
+  - {name: yellow_ball, type: sphere, radius: 0.026, mass: 0.1, material: {color: [230, 200, 40], color2: [215, 200, 120], texture: checker, scale: 0.012}, position: [0.228882, -0.00811765], yaw: 178}
+  - {name: orange_flower, type: flower, length: 0.177, radius: 0.024, mass: 0.05, material: {color: [240, 130, 30], color2: [220, 165, 115], texture: dots, scale: 0.008}, position: [0.179524, 0.309666], yaw: -10}
 events:
-  - {action: pick_and_place, object: purple_can, to: [0.425, -0.12]}
-  - {action: pick_and_place, object: white_mug, to: [0.169, -0.315]}
+  - {action: pick_and_place, object: yellow_ball, to: [0.408, -0.103]}
+  - {action: pick_and_place, object: orange_flower, to: [0.168, -0.282]}
 queries:
-  - {id: q1, instruction: "pick up the can that was moved first", target: purple_can, expect: hidden}
+  - {id: q1, instruction: "pick up the ball that was moved first", target: yellow_ball, expect: hidden}

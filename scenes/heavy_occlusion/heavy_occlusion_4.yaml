@@ -5,17 +5,19 @@ fps: 15
 table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}
 camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0, 0]}
 occluders:
-  - {name: wall_left, type: wall, size: [0.02, 0.16, 0.2], position: [0.31, 0.12], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
-  - {name: wall_right, type: wall, size: [0.02, 0.16, 0.2], position: [0.32, -0.12], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
-  - {name: board, type: box, size: [0.17, 0.02, 0.18], position: [0.405, -0.23], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
-  - {name: crate, type: box, size: [0.07, 0.1, 0.2], yaw: -4, position: [0.535, -0.14], material: {color: [70, 140, 130], color2: [40, 95, 90], texture: checker, scale: 0.02}}
-  - {name: basket, type: basket, size: [0.12, 0.1, 0.12], thickness: 0.006, position: [0.475, -0.31], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
+  - {name: cabinet_back, type: wall, size: [0.02, 0.235, 0.35], position: [0.492, -0.1115, 0.175], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
+  - {name: cabinet_left, type: box, size: [0.14, 0.02, 0.64], position: [0.412, -0.004, 0.32], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: cabinet_left_low, type: box, size: [0.035, 0.02, 0.2], position: [0.3245, -0.004, 0.1], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: cabinet_right, type: box, size: [0.175, 0.02, 0.64], position: [0.3945, -0.219, 0.32], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: cabinet_front, type: wall, size: [0.02, 0.195, 0.2], position: [0.317, -0.1115, 0.1], material: {color: [70, 140, 130], color2: [40, 95, 90], texture: checker, scale: 0.02}}
+  - {name: cabinet_roof, type: box, size: [0.215, 0.255, 0.02], position: [0.4045, -0.1115, 0.65], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
+  - {name: crate, type: box, size: [0.08, 0.12, 0.16], yaw: -4, position: [0.452, 0.096], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
 objects:
-  - {name: purple_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [140, 60, 170], color2: [170, 130, 185], texture: noise, scale: 0.01}, position: [0.200251, 0.294192], yaw: 45}
-  - {name: white_pear, type: mesh, file: meshes/pear.obj, mass: 0.18, material: {color: [225, 225, 220], color2: [212, 212, 210], texture: noise, scale: 0.01}, position: [0.24117, -0.000707689], yaw: -44}
-  - {name: pink_mug, type: mug, radius: 0.044, height: 0.093, thickness: 0.006, mass: 0.25, material: {color: [235, 110, 170], color2: [217, 155, 185], texture: dots, scale: 0.015}, position: [0.17615, -0.205367], yaw: -96}
+  - {name: red_block, type: box, size: [0.056, 0.056, 0.056], mass: 0.12, material: {color: [200, 40, 40], color2: [200, 120, 120], texture: checker, scale: 0.015}, position: [0.210939, 0.0988728], yaw: 63}
+  - {name: blue_block, type: box, size: [0.047, 0.047, 0.047], mass: 0.12, material: {color: [40, 70, 200], color2: [120, 135, 200], texture: checker, scale: 0.015}, position: [0.215802, -0.0417702], yaw: -89}
+  - {name: green_mug, type: mug, radius: 0.043, height: 0.099, thickness: 0.006, mass: 0.25, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: dots, scale: 0.015}, position: [0.178647, -0.239538], yaw: 31}
 events:
-  - {action: pick_and_place, object: white_pear, to: [0.425, -0.12]}
-  - {action: pick_and_place, object: pink_mug, to: [0.169, 0.129]}
+  - {action: pick_and_place, object: blue_block, to: [0.392, -0.094]}
+  - {action: pick_and_place, object: green_mug, to: [0.234, 0.302]}
 queries:
-  - {id: q1, instruction: "pick up the pear that was moved first", target: white_pear, expect: hidden}
+  - {id: q1, instruction: "pick up the block that was moved first", target: blue_block, expect: hidden}

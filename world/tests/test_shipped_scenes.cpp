@@ -79,8 +79,9 @@ TEST_P(ShippedScene, PlaysToItsFinalStateWithTargetsAsItsSetSays) {
     else EXPECT_EQ(px, 0u);
     const TargetTruth t = gt.target(q.id);
     EXPECT_GT(t.box.extents.minCoeff(), 0.0);
-    // heavy_occlusion scenes are open on top (the arm grasps top-down): the bird's-eye view sees
-    // the target, the heavy criteria are not met yet (world/README.md).
+    // heavy_occlusion: the target stands in a cabinet (world/README.md); the top view and the
+    // share of hemisphere views that show it are the arm's check (HeavyOcclusionScenesMeetThe-
+    // HeavyCriteria in robot/reach/tests).
     // That hidden targets can be found from views the arm reaches, and grasped, is checked with
     // the arm itself in robot/reach/tests/test_scene_reach.cpp.
   }

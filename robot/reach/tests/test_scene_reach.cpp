@@ -36,7 +36,7 @@ class ShippedSceneReach : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedSceneReach, EveryQueryIsSolvableByTheArm) {
   const fs::path path = fs::path(BCSE_SCENES_DIR) / GetParam();
-  // heavy_occlusion scenes get the plain check here; the heavy criteria are the disabled test below.
+  // heavy_occlusion scenes get the plain check here; their heavy criteria are the test below.
   reach::ReachOptions o;
   const reach::SceneReach r = reach::check_scene_reach(path, o);
   std::cout << reach::format_reach(r);
@@ -66,26 +66,33 @@ INSTANTIATE_TEST_SUITE_P(All, ShippedSceneReach, ::testing::ValuesIn(shipped_sce
                            return n;
                          });
 
-// KNOWN FAILURE, open in issue 7: the shipped heavy_occlusion scenes keep an open top (the top
-// grasp), so a top view sees the target and most reachable hemisphere views show it (world/README.md
-// has the figures and why the side-grasp designs tried failed). Run with
-// --gtest_also_run_disabled_tests; this is the check `bcse scene check --reach --heavy` makes.
-TEST(SceneReach, DISABLED_HeavyOcclusionScenesMeetTheHeavyCriteria) {
+// Issue 7's heavy criteria, the check `bcse scene check --reach --heavy` makes: the target in its
+// cabinet (world/README.md) is hidden from the observation pose and from a top view, shown by at
+// most 20 of 100 reachable hemisphere views, yet seen by 3 reachable views and grasped top-down.
+TEST(SceneReach, HeavyOcclusionScenesMeetTheHeavyCriteria) {
+  int scenes = 0;
   for (const auto& f : shipped_scenes()) {
     if (f.rfind("heavy_occlusion/", 0) != 0) continue;
+    ++scenes;
     reach::ReachOptions o;
     o.heavy = true;
     o.hemisphere_views = 100;
     const reach::SceneReach r = reach::check_scene_reach(fs::path(BCSE_SCENES_DIR) / f, o);
     std::cout << reach::format_reach(r);
+    ASSERT_TRUE(r.observation_ok) << r.observation_reason;
     for (const auto& q : r.queries) {
       SCOPED_TRACE(f + " " + q.id);
+      EXPECT_FALSE(q.expect_visible);
+      EXPECT_EQ(q.initial_pixels, 0u);
       EXPECT_EQ(q.top_view_pixels, 0u);
       EXPECT_EQ(q.hemisphere_reachable, 100);
       EXPECT_LE(q.hemisphere_showing, 20);
+      EXPECT_GE(q.views_seen, 3);
+      EXPECT_GE(q.grasps_feasible, 1);
       EXPECT_TRUE(q.ok());
     }
   }
+  EXPECT_EQ(scenes, 4);
 }
 
 TEST(SceneReach, AnUnreachableObservationPoseIsAnError) {
