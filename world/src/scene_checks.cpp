@@ -1,5 +1,7 @@
 #include "scene_checks.hpp"
 
+#include "placement.hpp"
+
 #include <algorithm>
 #include <optional>
 #include <sstream>
@@ -78,15 +80,7 @@ double free_support(const std::vector<std::vector<Eigen::AlignedBox3d>>& at, std
         down.push_back(s.min().z());
       }
   }
-  std::sort(up.begin(), up.end());
-  for (double u : up) {
-    if (u < -0.003) continue;
-    bool fits = true;
-    for (double d : down)
-      if (d > u - 0.003 && d < u + clearance_h) fits = false;
-    if (fits) return u;
-  }
-  return up.back();
+  return lowest_free_surface(std::move(up), down, clearance_h);
 }
 
 // Where the loader puts body i (written without z): its pose at x, y with the resting height.

@@ -24,16 +24,7 @@ static double free_support(const PhysicsWorld& physics, const Eigen::Vector2d& p
     if (h.normal.z() > 0.3) up.push_back(h.point.z());
     else if (h.normal.z() < -0.3) down.push_back(h.point.z());
   }
-  std::sort(up.begin(), up.end());
-  for (double u : up) {
-    if (u < -0.003) continue;
-    bool fits = true;
-    for (double d : down)
-      if (d > u - 0.003 && d < u + clearance_h) fits = false;
-    // A surface that is itself inside a solid (an up face below a down face within it) is not free.
-    if (fits) return u;
-  }
-  return up.back();
+  return lowest_free_surface(std::move(up), down, clearance_h);
 }
 
 double support_height(const PhysicsWorld& physics, const Eigen::AlignedBox3d& box, Footprint f) {
