@@ -5,12 +5,12 @@ fps: 15
 table: {size: [0.7, 1.0, 0.04], position: [0.4, 0.0]}
 camera: {position: [0.08, -0.1, 0.4], look_at: [0.36, 0, 0]}
 occluders:
-  - {name: cabinet_back, type: wall, size: [0.02, 0.235, 0.35], position: [0.508, -0.1205, 0.175], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
-  - {name: cabinet_left, type: box, size: [0.14, 0.02, 0.64], position: [0.428, -0.013, 0.32], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
-  - {name: cabinet_left_low, type: box, size: [0.035, 0.02, 0.2], position: [0.3405, -0.013, 0.1], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
-  - {name: cabinet_right, type: box, size: [0.175, 0.02, 0.64], position: [0.4105, -0.228, 0.32], material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
-  - {name: cabinet_front, type: wall, size: [0.02, 0.195, 0.2], position: [0.333, -0.1205, 0.1], material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
-  - {name: cabinet_roof, type: box, size: [0.215, 0.255, 0.02], position: [0.4205, -0.1205, 0.65], material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
+  - {name: cabinet_back, type: wall, size: [0.02, 0.235, 0.35], position: [0.508, -0.1205, 0.175], known: true, material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
+  - {name: cabinet_left, type: box, size: [0.14, 0.02, 0.64], position: [0.428, -0.013, 0.32], known: true, material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
+  - {name: cabinet_left_low, type: box, size: [0.035, 0.02, 0.2], position: [0.3405, -0.013, 0.1], known: true, material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
+  - {name: cabinet_right, type: box, size: [0.175, 0.02, 0.64], position: [0.4105, -0.228, 0.32], known: true, material: {color: [90, 120, 150], color2: [60, 85, 110], texture: stripes, scale: 0.025}}
+  - {name: cabinet_front, type: wall, size: [0.02, 0.195, 0.2], position: [0.333, -0.1205, 0.1], known: true, material: {color: [205, 205, 195], color2: [150, 150, 140], texture: noise, scale: 0.03}}
+  - {name: cabinet_roof, type: box, size: [0.215, 0.255, 0.02], position: [0.4205, -0.1205, 0.65], known: true, material: {color: [150, 150, 170], color2: [100, 100, 125], texture: dots, scale: 0.02}}
   - {name: crate, type: box, size: [0.08, 0.12, 0.16], yaw: -2, position: [0.468, 0.087], material: {color: [70, 140, 130], color2: [40, 95, 90], texture: checker, scale: 0.02}}
 objects:
   - {name: green_ball, type: sphere, radius: 0.025, mass: 0.1, material: {color: [40, 160, 60], color2: [120, 180, 130], texture: checker, scale: 0.012}, position: [0.259892, 0.102276], yaw: 25}

@@ -332,13 +332,15 @@ class Builder {
     query_about(2, false, false);
   }
 
-  // A body placed with its centre height, so that it stands on the table and never rests on a
-  // neighbour it touches (bodies without z rest on whatever lies under their footprint).
+  // A cabinet board placed with its centre height, so that it stands on the table and never rests
+  // on a neighbour it touches (bodies without z rest on whatever lies under their footprint).
+  // Known furniture: the robot's planning scene holds the cabinet's model (its roof stands above
+  // every view the camera takes before the arm moves, so no map could show it in time).
   void board(const std::string& name, const char* type, double x, double y, double z, double sx, double sy, double sz,
              int material) {
     std::ostringstream s;
     s << "type: " << type << ", size: [" << sx << ", " << sy << ", " << sz << "], position: [" << x << ", " << y << ", "
-      << z << "], material: " << occluder_material(material);
+      << z << "], known: true, material: " << occluder_material(material);
     occluder(name, s.str(), x, y, 0.5 * sx, 0.5 * sy);
   }
 

@@ -390,7 +390,7 @@ void read_body(Reader& r, const YAML::Node& n, BodyKind kind, Scene& scene, std:
   b.where = Reader::pos(n);
   b.name = r.text(n, "name", what, true).value_or("");
   const std::string ctx = std::string(what) + " '" + b.name + "'";
-  r.check_keys(n, with({"name", "type", "position", "yaw", "rpy", "mass", "friction", "material", "parts"}, kShapeKeys), ctx);
+  r.check_keys(n, with({"name", "type", "position", "yaw", "rpy", "mass", "friction", "material", "parts", "known"}, kShapeKeys), ctx);
   if (!b.name.empty() && (b.name.find('.') != std::string::npos))
     r.error(n["name"].Mark(), ctx + " has a '.' in its name", "expected a name without '.' (it separates parts)");
   if (!b.name.empty() && !names.insert(b.name).second) r.error(n["name"].Mark(), "duplicate name '" + b.name + "'", "expected unique names");
@@ -409,6 +409,17 @@ void read_body(Reader& r, const YAML::Node& n, BodyKind kind, Scene& scene, std:
   if (auto f = r.number(n, "friction", ctx)) {
     if (*f < 0 || *f > 5) r.error(n["friction"].Mark(), "friction " + Reader::fmt(*f) + " of " + ctx, "expected a coefficient in 0..5");
     else b.friction = *f;
+  }
+  if (n["known"]) {
+    if (kind == BodyKind::Object) {
+      r.error(n["known"].Mark(), ctx + " is marked 'known'", "expected 'known' only on occluders (fixed furniture the robot has a model of); objects are found by the method");
+    } else {
+      try {
+        b.known = n["known"].as<bool>();
+      } catch (const YAML::Exception&) {
+        r.error(n["known"].Mark(), "'known' of " + ctx + " is not a boolean", "expected true or false");
+      }
+    }
   }
   const Material m = read_material(r, n["material"], ctx, default_material(b.name, kind));
   if (b.type == "composite") {

@@ -112,6 +112,19 @@ objects:
   EXPECT_EQ(s.part_id(s.find("hammer"), 1), 3);
 }
 
+TEST(SceneLoader, OccludersMayBeDeclaredKnownFurniture) {
+  const Scene s = parse_scene(R"(
+occluders:
+  - {name: shelf, type: shelf, size: [0.2, 0.3, 0.3], thickness: 0.01, position: [0.5, 0.2], known: true}
+  - {name: wall, type: wall, size: [0.02, 0.2, 0.15], position: [0.4, -0.2]}
+objects:
+  - {name: ball, type: sphere, radius: 0.03, position: [0.5, 0.0]}
+)", "inline.yaml", ".");
+  EXPECT_TRUE(s.bodies[s.find("shelf")].known);
+  EXPECT_FALSE(s.bodies[s.find("wall")].known) << "an occluder is unknown unless declared";
+  EXPECT_FALSE(s.bodies[s.find("table")].known) << "the table is known by its kind, not by the flag";
+}
+
 TEST(SceneLoader, MissingFileIsASceneError) {
   EXPECT_THROW(load_scene("/nonexistent/scene.yaml"), SceneError);
 }

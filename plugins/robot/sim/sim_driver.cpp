@@ -270,12 +270,21 @@ void SimRobotDriver::reset(const EpisodeSpec& episode, Context&) {
   truth_->detach_all();
   clock_ = 0;
   frames_rendered_ = 0;
-  // The robot knows the table it stands at; everything else only through a map.
+  // The robot knows the table it stands at and the furniture the scene declares
+  // known (a shelf's model, as shelf picking gives it); everything else only
+  // through a map. Refusals name them "table" and "known furniture", never by name.
   known_.clear();
   for (size_t i = 0; i < scene_->bodies.size(); ++i) {
-    if (scene_->bodies[i].kind != world::BodyKind::Table) continue;
+    const world::Body& body = scene_->bodies[i];
+    const bool furniture = body.kind == world::BodyKind::Occluder && body.known;
+    if (body.kind != world::BodyKind::Table && !furniture) continue;
     for (auto& o : collision_scene(*scene_, world_->poses(), {})) {
-      if (o.name != scene_->bodies[i].name) continue;
+      if (o.name != body.name) continue;
+      if (furniture) {
+        o.name = "known furniture";
+        known_.push_back(std::move(o));
+        continue;
+      }
       o.name = "table";
       known_.push_back(std::move(o));
       const auto box = world::part_box(scene_->bodies[i], -1, world_->poses()[i]);

@@ -332,6 +332,28 @@ TEST(RobotSimDriver, RefusalsSpeakOfTheArmAndTheMap) {
   EXPECT_EQ(m.reason.find("pillar"), std::string::npos) << m.reason;
 }
 
+TEST(RobotSimDriver, KnownFurnitureIsPlannedAgainstWithoutAMapAndUnnamed) {
+  // Two equal posts: the one the scene declares known is in the planning scene
+  // like the table; the other only a map could show.
+  auto h = make_driver(std::string(BCSE_ROBOT_SIM_TEST_SCENES) + "/known_furniture.yaml");
+  auto& d = driver(h);
+  const JointVector q0 = d.joints(h.context());
+  const auto camera_in = [&](const std::string& post) {
+    Pose T = d.model().fk_camera(q0);
+    T.translation() = box_of(d, post).center;
+    return T;
+  };
+  EXPECT_TRUE(d.reach_camera(camera_in("post_unknown"), nullptr, h.context()))
+      << "the robot cannot know the unmarked post: planning into it succeeds";
+  EXPECT_FALSE(d.reach_camera(camera_in("post_known"), nullptr, h.context()));
+  const auto m = d.move_camera(camera_in("post_known"), nullptr, h.context());
+  EXPECT_FALSE(m.ok);
+  EXPECT_FALSE(m.collision) << "refused while planning, not stopped by a contact: " << m.reason;
+  EXPECT_NE(m.reason.find("known furniture"), std::string::npos) << m.reason;
+  EXPECT_EQ(m.reason.find("post"), std::string::npos) << "the method must not learn names: " << m.reason;
+  EXPECT_EQ(d.joints(h.context()), q0);
+}
+
 // ---- the driver's door and what it holds
 
 TEST(RobotSimDriver, NonFinitePosesAndGraspsAreRefused) {

@@ -62,6 +62,9 @@ struct Body {
   double mass = 0.2;             ///< kg; static bodies (table, occluders) ignore it
   double friction = 0.7;
   bool container = false;  ///< open on top: put_into may target it, cover may invert it
+  /// Occluders only: fixed furniture whose model the robot's planning scene holds,
+  /// as it holds its table (a shelf's CAD model in shelf picking); never an object.
+  bool known = false;
   std::vector<Part> parts;
   SourcePos where;
 
