@@ -122,13 +122,16 @@ std::optional<ViewCandidate> Antipodal::refinement_view(const LocalGeometry& geo
                                                         Context& ctx) const {
   RobotDriver* robot = ctx.robot();
   if (!robot) return std::nullopt;
-  // Unknown directions of the shell around the target: a view on their side sees them.
-  std::vector<Vec3> unknown_dirs;
+  // Unknown points of the shell around the target: a view scores the ones it
+  // would see, its line of sight to them clear of every observed surface (the
+  // target itself, a front board, a roof); unknown space on the way is seen through.
+  std::vector<Vec3> unknown_points;
   const double radius = options_.target_radius + 0.02;
   for (const Vec3& d : sphere_directions(96)) {
     const Vec3 q = p + radius * d;
-    if (q.z() >= support + 0.01 && geo.state(q) == Cell::Unknown) unknown_dirs.push_back(d);
+    if (q.z() >= support + 0.01 && geo.state(q) == Cell::Unknown) unknown_points.push_back(q);
   }
+  const double voxel = geo.map.voxel_size();
   struct Option {
     ViewCandidate view;
     int order;
@@ -137,17 +140,26 @@ std::optional<ViewCandidate> Antipodal::refinement_view(const LocalGeometry& geo
   int order = 0;
   // Farther views keep the wrist above the mapped volume, where unknown space does not block it.
   for (const double dist : {refine_distance_, refine_distance_ + 0.1, refine_distance_ + 0.2})
-  for (const double el : {75.0, 60.0, 40.0})  // ties go to views from above (into cups, past handles)
-    for (int a = 0; a < 12; ++a, ++order) {
+  for (const double el : {90.0, 75.0, 60.0, 40.0})  // ties go to views from above (into cups, past handles)
+    for (int a = 0; a < (el == 90.0 ? 1 : 12); ++a, ++order) {
       const double az = 2 * std::numbers::pi * a / 12;
       const Vec3 dir(std::cos(el * kDeg) * std::cos(az), std::cos(el * kDeg) * std::sin(az), std::sin(el * kDeg));
       const Vec3 eye = p + dist * dir;
       // Occupied space cannot hold the camera; the arm's path is the driver's check.
       if (geo.state(eye) == Cell::Occupied) continue;
+      // A view already taken shows nothing new (its unknown points stay unknown behind what it saw).
+      if (std::any_of(frames_.begin(), frames_.end(),
+                      [&](const RgbdFrame& f) { return (f.T_base_camera.translation() - eye).norm() < 0.03; }))
+        continue;
       ViewCandidate v;
       v.T_base_camera = robot::camera_look_at(eye, p);
-      for (const Vec3& u : unknown_dirs) v.score += std::max(0.0, u.dot(dir));
-      options.push_back({v, order});
+      for (const Vec3& q : unknown_points) {
+        const Vec3 ray = q - eye;
+        const double len = ray.norm();
+        const Map::Ray r = geo.map.cast(eye, ray / len, len);
+        if (!r.hit || *r.hit > len - voxel) v.score += 1;
+      }
+      if (v.score > 0) options.push_back({v, order});
     }
   std::stable_sort(options.begin(), options.end(),
                    [](const Option& a, const Option& b) { return a.view.score > b.view.score; });
