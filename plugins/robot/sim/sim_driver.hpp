@@ -1,6 +1,6 @@
 // robot_driver.sim: the project's arm in the simulated world. The wrist camera
 // renders the world from the arm's FK; every motion is planned through SafeArm
-// against what the robot knows (the arm, the table, the map it is handed) and
+// against what the robot knows (the arm, the table, known furniture, the map it is handed) and
 // executed against the world's true geometry, where an unexpected contact
 // stops it; grasps run in the Bullet grasp simulation. What was lifted or hit
 // is recorded through the ground-truth interface only.
