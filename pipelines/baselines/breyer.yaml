@@ -55,7 +55,7 @@ stages:
     params: {text: "target not found within the view budget"}
   low_gain:
     plugin: std.text
-    params: {text: "no view gains 10 voxels or more"}
+    params: {text: "no view gains min_gain voxels or more (the stop rule)"}
   not_moved:
     plugin: std.text
     params: {text: "the arm could not take the best view"}
