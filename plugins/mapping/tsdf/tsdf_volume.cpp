@@ -139,16 +139,23 @@ void TsdfVolume::integrate(const DepthImage& depth, const CameraIntrinsics& k, c
       const std::size_t brick_row = (static_cast<std::size_t>(z / kBrick) * bn_[1] + y / kBrick) * bn_[0];
       const std::uint8_t* cls = brick_class_.data() + brick_row;
       const std::size_t seg = static_cast<std::size_t>((z % kBrick) * kBrick + y % kBrick);
-      for (int b = x0 / kBrick; b <= x1 / kBrick; ++b) {
-        if (cls[b] == kBrickSkip) continue;
-        const int s0 = std::max(x0, b * kBrick), s1 = std::min(x1, b * kBrick + kBrick - 1);
-        if (cls[b] == kBrickFree)
-          integrate_free_row(args, s0, s1, sdf_.data() + off, weight_.data() + off, state_.data() + off);
-        else
-          integrate_row(args, s0, s1, sdf_.data() + off, weight_.data() + off, state_.data() + off);
-        // The codes of the segment while it is in cache: the summaries then read one byte per row.
-        seg_codes_[(brick_row + b) * kBrick * kBrick + seg] = segment_codes(state_.data() + off + b * kBrick,
-                                                                            std::min(kBrick, lat_.nx - b * kBrick));
+      // Runs of bricks of one class, one kernel call each.
+      for (int b = x0 / kBrick, b1 = x1 / kBrick; b <= b1;) {
+        const std::uint8_t c = cls[b];
+        int e = b;
+        while (e + 1 <= b1 && cls[e + 1] == c) ++e;
+        if (c != kBrickSkip) {
+          const int s0 = std::max(x0, b * kBrick), s1 = std::min(x1, e * kBrick + kBrick - 1);
+          if (c == kBrickFree)
+            integrate_free_row(args, s0, s1, sdf_.data() + off, weight_.data() + off, state_.data() + off);
+          else
+            integrate_row(args, s0, s1, sdf_.data() + off, weight_.data() + off, state_.data() + off);
+          // The codes of the segments while they are in cache: the summaries then read one byte per row.
+          for (int q = b; q <= e; ++q)
+            seg_codes_[(brick_row + q) * kBrick * kBrick + seg] =
+                segment_codes(state_.data() + off + q * kBrick, std::min(kBrick, lat_.nx - q * kBrick));
+        }
+        b = e + 1;
       }
     }
   });
