@@ -146,6 +146,12 @@ void TsdfVolume::integrate(const DepthImage& depth, const CameraIntrinsics& k, c
         while (e + 1 <= b1 && cls[e + 1] == c) ++e;
         if (c != kBrickSkip) {
           const int s0 = std::max(x0, b * kBrick), s1 = std::min(x1, e * kBrick + kBrick - 1);
+          // The next row (y + 1) mostly needs the same span: start fetching it while this one computes.
+          if (y + 1 < lat_.ny)
+            for (int x = s0; x <= s1 + 15; x += 16) {
+              __builtin_prefetch(sdf_.data() + off + lat_.nx + std::min(x, s1), 1);
+              __builtin_prefetch(weight_.data() + off + lat_.nx + std::min(x, s1), 1);
+            }
           if (c == kBrickFree)
             integrate_free_row(args, s0, s1, sdf_.data() + off, weight_.data() + off, state_.data() + off);
           else
