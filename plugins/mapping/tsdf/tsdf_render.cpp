@@ -148,52 +148,27 @@ std::optional<double> TsdfVolume::walk(const Vec3& o, const Vec3& dir, double t_
       if (step[a]) t_seg = std::max(t_seg, face(a, i[a] + 1 - up[a]));
     t_seg = std::min(t_seg, t0);
   }
-  const std::size_t bstride1 = std::size_t(bn_[0]), bstride2 = std::size_t(bn_[0]) * std::size_t(bn_[1]);
   for (;;) {
-    // The coarsest cell around the voxel that holds no surface (a brick, else a
-    // block) cannot end the walk: jump to where the ray leaves it.
-    int K = 0;
     if (!(sub_[static_cast<std::size_t>(sb)] & kSurface)) {
-      const unsigned kb = kBrick;
-      K = brick_[unsigned(i[2]) / kb * bstride2 + unsigned(i[1]) / kb * bstride1 + unsigned(i[0]) / kb] & kSurface ? kSub
-                                                                                                           : kBrick;
-    }
-    if (K) {
-      // The exit face of the cell (ties go to the higher axis, as the voxel steps below).
+      // Jump to where the ray leaves this block, crossing the same voxel faces in the
+      // same order as a voxel-by-voxel walk (ties go to the higher axis, as below).
       int e = 0, ke[3] = {0, 0, 0};
       double te[3] = {inf, inf, inf};
       for (int b = 0; b < 3; ++b) {
         if (!step[b]) continue;
-        ke[b] = (i[b] / K + up[b]) * K;
+        ke[b] = (i[b] / kSub + up[b]) * kSub;
         te[b] = face(b, ke[b]);
         if (te[b] <= te[e]) e = b;
       }
-      const double tx = te[e];
-      if (tx >= t1) return std::nullopt;
-      // The voxel the walk is in just before tx, found directly rather than face by
-      // face: along e the cell's last layer; along every other axis the voxel whose
-      // faces a voxel-by-voxel walk would have crossed by then (ties at tx go to the
-      // higher axis), i.e. the same voxel, and so the same result, as that walk.
-      double t_last = t_seg;  // entry into that voxel
-      for (int b = 0; b < 3; ++b) {
-        if (!step[b]) continue;
-        const int i0 = i[b];
-        if (b == e) {
-          i[b] = ke[b] - up[b];
-        } else {
-          auto crossed = [&](double tf) { return tf < tx || (b > e && tf == tx); };
-          const int g = static_cast<int>(std::floor((o[b] + dir[b] * tx - lat_.origin[b]) * is));
-          i[b] = step[b] > 0 ? std::clamp(g, i0, n[b] - 1) : std::clamp(g, 0, i0);
-          while (i[b] + step[b] >= 0 && i[b] + step[b] < n[b] && crossed(face(b, i[b] + up[b]))) i[b] += step[b];
-          while (i[b] != i0 && !crossed(face(b, i[b] + 1 - up[b]))) i[b] -= step[b];
-        }
-        if (i[b] != i0) t_last = std::max(t_last, face(b, i[b] + 1 - up[b]));
-      }
-      j = lat_.index(i[0], i[1], i[2]);
-      skipped = j, skipped_t = 0.5 * (t_last + tx);
-      t = t_seg = tx;
+      if (te[e] >= t1) return std::nullopt;
+      double t_last = t_seg;  // entry into the block's last voxel
+      for (int b = 0; b < 3; ++b)
+        if (b != e)
+          while (tmax[b] < te[e] || (b > e && tmax[b] == te[e])) t_last = std::max(t_last, tmax[b]), advance(b);
+      while (i[e] + up[e] != ke[e]) t_last = std::max(t_last, tmax[e]), advance(e);
+      skipped = j, skipped_t = 0.5 * (t_last + te[e]);
+      t = t_seg = te[e];
       if (i[e] + step[e] < 0 || i[e] + step[e] >= n[e]) return std::nullopt;
-      for (int b = 0; b < 3; ++b) tmax[b] = face(b, i[b] + up[b]);
       advance(e);
       sb = (std::int64_t(i[2] / kSub) * sn_[1] + i[1] / kSub) * sn_[0] + i[0] / kSub;
       continue;
