@@ -114,11 +114,17 @@ void TsdfVolume::integrate(const DepthImage& depth, const CameraIntrinsics& k, c
   const double W = k.width, H = k.height;
 
   classify_bricks(d, k, T_cb, zmin);
+  // Rows of bricks with nothing to update (most of a volume lies outside one frustum):
+  // their voxel rows are passed over without solving for a span.
+  std::vector<std::uint8_t> active(static_cast<std::size_t>(bn_[1]) * bn_[2], 0);
+  for (std::size_t q = 0; q < active.size(); ++q)
+    for (int b = 0; b < bn_[0] && !active[q]; ++b) active[q] = brick_class_[q * bn_[0] + b] != kBrickSkip;
 
   const int rows = lat_.ny * lat_.nz;
   tbb::parallel_for(tbb::blocked_range<int>(0, rows, 8), [&](const tbb::blocked_range<int>& r) {
     for (int row = r.begin(); row != r.end(); ++row) {
       const int y = row % lat_.ny, z = row / lat_.ny;
+      if (!active[static_cast<std::size_t>(z / kBrick) * bn_[1] + y / kBrick]) continue;
       const Vec3 a = T_cb * lat_.center(0, y, z);
       // Every frustum constraint is linear in x along the row: solve for the span.
       double lo = 0, hi = lat_.nx - 1;
@@ -185,6 +191,10 @@ void TsdfVolume::classify_bricks(const std::vector<float>& d, const CameraIntrin
   brick_class_.resize(brick_.size());
   const double eps = 1e-4;  // float rounding of the kernel's camera z
   const int nby = bn_[1], nbx = bn_[0];
+  // Voxel centre (x, y, z) in the camera frame, as c0 + x ex + y ey + z ez.
+  const Vec3 c0 = T_cb * lat_.center(0, 0, 0);
+  const Vec3 ex = T_cb.linear() * Vec3(lat_.voxel, 0, 0), ey = T_cb.linear() * Vec3(0, lat_.voxel, 0),
+             ez = T_cb.linear() * Vec3(0, 0, lat_.voxel);
   tbb::parallel_for(tbb::blocked_range<int>(0, bn_[2] * nby), [&](const tbb::blocked_range<int>& r) {
     for (int bzy = r.begin(); bzy != r.end(); ++bzy) {
       const int by = bzy % nby, bz = bzy / nby;
@@ -195,7 +205,7 @@ void TsdfVolume::classify_bricks(const std::vector<float>& d, const CameraIntrin
                            std::min(lat_.nz, lo[2] + kBrick) - 1};
         double zlo = 1e300, zhi = -1e300, ulo = 1e300, uhi = -1e300, vlo = 1e300, vhi = -1e300;
         for (int q = 0; q < 8; ++q) {
-          const Vec3 p = T_cb * lat_.center((q & 1) ? hi[0] : lo[0], (q & 2) ? hi[1] : lo[1], (q & 4) ? hi[2] : lo[2]);
+          const Vec3 p = c0 + ex * ((q & 1) ? hi[0] : lo[0]) + ey * ((q & 2) ? hi[1] : lo[1]) + ez * ((q & 4) ? hi[2] : lo[2]);
           zlo = std::min(zlo, p.z()), zhi = std::max(zhi, p.z());
           if (p.z() > 0) {
             const double iz = 1.0 / p.z(), u = k.fx * p.x() * iz + k.cx, v = k.fy * p.y() * iz + k.cy;
