@@ -113,6 +113,34 @@ __attribute__((target("avx2,fma,bmi2"))) void avx2_free(const RowArgs& a, int x0
   scalar_free(a, x, x1, sdf, weight, state);
 }
 
+// Counts of codes 1, 2 and 3 (0 is the rest), 32 bytes a step: per-byte counters
+// summed into 64-bit lanes before they can wrap.
+__attribute__((target("avx2,fma,bmi2"))) void avx2_count(const std::uint8_t* s, std::size_t n, std::size_t c[4]) {
+  const __m256i one = _mm256_set1_epi8(1), two = _mm256_set1_epi8(2), three = _mm256_set1_epi8(3);
+  __m256i tot1 = _mm256_setzero_si256(), tot2 = tot1, tot3 = tot1;
+  std::size_t i = 0;
+  while (i + 32 <= n) {
+    __m256i a1 = _mm256_setzero_si256(), a2 = a1, a3 = a1;
+    for (int k = 0; k < 255 && i + 32 <= n; ++k, i += 32) {
+      const __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(s + i));
+      a1 = _mm256_sub_epi8(a1, _mm256_cmpeq_epi8(v, one));  // a match is -1
+      a2 = _mm256_sub_epi8(a2, _mm256_cmpeq_epi8(v, two));
+      a3 = _mm256_sub_epi8(a3, _mm256_cmpeq_epi8(v, three));
+    }
+    const __m256i z = _mm256_setzero_si256();
+    tot1 = _mm256_add_epi64(tot1, _mm256_sad_epu8(a1, z));
+    tot2 = _mm256_add_epi64(tot2, _mm256_sad_epu8(a2, z));
+    tot3 = _mm256_add_epi64(tot3, _mm256_sad_epu8(a3, z));
+  }
+  alignas(32) std::uint64_t l1[4], l2[4], l3[4];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(l1), tot1);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(l2), tot2);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(l3), tot3);
+  std::size_t k1 = l1[0] + l1[1] + l1[2] + l1[3], k2 = l2[0] + l2[1] + l2[2] + l2[3], k3 = l3[0] + l3[1] + l3[2] + l3[3];
+  for (; i < n; ++i) k1 += s[i] == 1, k2 += s[i] == 2, k3 += s[i] == 3;
+  c[1] += k1, c[2] += k2, c[3] += k3, c[0] += n - k1 - k2 - k3;
+}
+
 bool have_avx2() {
   static const bool yes =
       __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi2");
@@ -125,6 +153,11 @@ void integrate_row(const RowArgs& a, int x0, int x1, float* sdf, float* weight, 
     avx2_range(a, x0, x1, sdf, weight, state);
   else
     scalar_range(a, x0, x1, sdf, weight, state);
+}
+
+void count_codes(const std::uint8_t* state, std::size_t n, std::size_t c[4]) {
+  if (have_avx2()) return avx2_count(state, n, c);
+  for (std::size_t i = 0; i < n; ++i) ++c[state[i]];
 }
 
 void integrate_free_row(const RowArgs& a, int x0, int x1, float* sdf, float* weight, std::uint8_t* state) {

@@ -1,6 +1,7 @@
 // Internal: the per-row integration kernel of TsdfVolume.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace bcse::mapping {
@@ -23,5 +24,8 @@ void integrate_row(const RowArgs& a, int x0, int x1, float* sdf, float* weight, 
 /// The same update where every voxel x0..x1 is known to lie more than the
 /// truncation in front of valid depth: its new distance is the truncation.
 void integrate_free_row(const RowArgs& a, int x0, int x1, float* sdf, float* weight, std::uint8_t* state);
+
+/// Adds to c[k] the number of the n state codes equal to k (k = 0..3).
+void count_codes(const std::uint8_t* state, std::size_t n, std::size_t c[4]);
 
 }  // namespace bcse::mapping

@@ -403,7 +403,7 @@ VoxelGrid TsdfVolume::grid() const {
 
 std::array<std::size_t, 3> TsdfVolume::count_states() const {
   std::array<std::size_t, 4> c{0, 0, 0, 0};
-  for (const std::uint8_t s : state_) ++c[s];
+  count_codes(state_.data(), state_.size(), c.data());
   return {c[0] + c[3], c[1], c[2]};
 }
 
