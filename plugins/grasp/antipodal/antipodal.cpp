@@ -17,6 +17,8 @@ namespace bcse::grasp {
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
+// Fewer local surface points: nothing around p* was observed (the sampler needs 10).
+constexpr std::size_t kMinLocalCloud = 10;
 
 // Fibonacci sphere: evenly spread unit directions, deterministic.
 std::vector<Vec3> sphere_directions(int n) {
@@ -191,14 +193,22 @@ GraspProposal Antipodal::generate(const GraspRequest& req, Context& ctx) {
   const SearchMapClearance search =
       SearchMapClearance::of(grid, geo.policy, geo.resting, planning_padding_, approach_distance_);
   geo.search = &search;
-  last_ = sample_grasps(geo, p, req.box, gripper_, options_, seed_ ^ (0x9E37ull * calls_));
+  const bool may_refine = req.may_refine && refinements_ < max_refinements_;
+  const std::uint64_t seed = seed_ ^ (0x9E37ull * calls_);
+  // Incomplete geometry with a refinement view to come: the grasps would be
+  // sampled on surface the next view changes, so only the surface is found.
+  const auto incomplete = [&](const SampleResult& r) {
+    return int(r.target.size()) < min_target_points_ || unknown_around(geo, p, r.support_height) > max_unknown_;
+  };
+  last_ = sample_grasps(geo, p, req.box, gripper_, options_, seed, [&](const SampleResult& r) {
+    return may_refine && ctx.robot() && incomplete(r);
+  });
   const SampleResult& s = last_;
 
   GraspProposal out;
   for (const Candidate& c : s.ranked) out.grasps.push_back(c.grasp);
   const double unknown = unknown_around(geo, p, s.support_height);
   out.complete = int(s.target.size()) >= min_target_points_ && unknown <= max_unknown_;
-  const bool may_refine = req.may_refine && refinements_ < max_refinements_;
   std::ostringstream why;
 
   std::string no_refine;
@@ -218,8 +228,18 @@ GraspProposal Antipodal::generate(const GraspRequest& req, Context& ctx) {
   };
 
   if (s.target.empty()) {
-    out.reason = "abstain: no observed surface within " + std::to_string(int(std::lround(options_.target_radius * 1000))) +
-                 " mm of p* (the target is unobserved)";
+    const std::string mm = std::to_string(int(std::lround(options_.target_radius * 1000)));
+    // Surface around p* but none on it: the target was seen too little (a thin
+    // handle whose depth the sensor lost at its edges), so a closer view may
+    // show it; with nothing observed around p* at all it is unobserved.
+    if (s.cloud.size() >= kMinLocalCloud &&
+        try_refine("no observed target surface within " + mm + " mm of p* (" + std::to_string(s.cloud.size()) +
+                   " surface points around it)")) {
+      picture(out, p, ctx);
+      return out;
+    }
+    out.reason = "abstain: no observed surface within " + mm + " mm of p* (the target is unobserved)" +
+                 (s.cloud.size() >= kMinLocalCloud ? no_refine : std::string());
     picture(out, p, ctx);
     return out;
   }
@@ -228,6 +248,10 @@ GraspProposal Antipodal::generate(const GraspRequest& req, Context& ctx) {
   if (!out.complete && try_refine("incomplete target geometry (" + geometry.str() + ")")) {
     picture(out, p, ctx);
     return out;
+  }
+  if (s.surface_only) {  // no refinement view after all: the grasps on what was seen
+    last_ = sample_grasps(geo, p, req.box, gripper_, options_, seed);
+    for (const Candidate& c : s.ranked) out.grasps.push_back(c.grasp);
   }
 
   RobotDriver* robot = ctx.robot();

@@ -110,7 +110,8 @@ bool gripper_clear(const LocalGeometry& geo, const GripperGeometry& gr, const Gr
 }
 
 SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const OrientedBox3* box,
-                           const GripperGeometry& gr, const SamplerOptions& o, std::uint64_t seed) {
+                           const GripperGeometry& gr, const SamplerOptions& o, std::uint64_t seed,
+                           const std::function<bool(const SampleResult&)>& surface_only) {
   SampleResult out;
   using Cloud = pcl::PointCloud<pcl::PointNormal>;
   Cloud::Ptr pooled(new Cloud);
@@ -254,6 +255,10 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
     else if (label[i] == Other) out.neighbours.push_back(P(i));
   }
   if (out.target.empty()) return out;
+  if (surface_only && surface_only(out)) {
+    out.surface_only = true;
+    return out;
+  }
 
   pcl::KdTreeFLANN<pcl::PointNormal> tree;
   tree.setInputCloud(pooled);

@@ -9,6 +9,7 @@
 #include <bcse/collision_policy.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -92,10 +93,15 @@ struct SampleResult {
   int rejected_faces = 0;           ///< extent grasps whose fingers would meet faces outside the friction cone
   std::map<std::string, int> blocked_by;  ///< what blocked them first ("unknown (map) finger", ...)
   double support_height = 0;        ///< the support plane's height under p* (z, base frame)
+  bool surface_only = false;        ///< stopped after the target surface: no grasps were sampled
 };
 
+/// `surface_only`, when given, is asked once the target surface is known (views,
+/// support plane, association); true stops there, before any grasp is sampled
+/// (the caller will ask for a refinement view instead).
 SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const OrientedBox3* box,
-                           const GripperGeometry& gripper, const SamplerOptions& o, std::uint64_t seed);
+                           const GripperGeometry& gripper, const SamplerOptions& o, std::uint64_t seed,
+                           const std::function<bool(const SampleResult&)>& surface_only = {});
 
 /// Whether the gripper at `g` (open to g.width) is clear of the local geometry.
 bool gripper_clear(const LocalGeometry& geo, const GripperGeometry& gripper, const Grasp& g, double* clearance,
