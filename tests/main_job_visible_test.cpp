@@ -15,10 +15,10 @@
 
 namespace fs = std::filesystem;
 
-// KNOWN FAILURE, open in issue 7: the method with the oracle's default errors, the
-// sensor model and the map-aware driver grasps 6 of 10 on scenes/visible.
-// Disabled until it reaches 8; run with --gtest_also_run_disabled_tests.
-TEST(MainJob, DISABLED_VisibleSetGraspsTheTargetInAtLeastEightOfTenQueries) {
+// Label slow (about 3-4 minutes on 2 cores). Measured: 8 of 10 with the antipodal
+// generator's refinement view for a handle seen too little and its round
+// targets' undersides joined to them (the pear); before, 6 of 10.
+TEST(MainJob, VisibleSetGraspsTheTargetInAtLeastEightOfTenQueries) {
   const fs::path out = fs::temp_directory_path() / ("bcse-main-visible-" + std::to_string(getpid()));
   fs::remove_all(out);
   const auto [code, text] = bcse_test::run_bcse("run " + std::string(BCSE_PROJECT_PIPELINES) + "/main.yaml --scene " +

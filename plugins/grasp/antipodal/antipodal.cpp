@@ -45,6 +45,7 @@ StageSpec Antipodal::spec() {
           param_double("truncation", 0.012, 0.002, 0.1, "truncation of the fine local map (m)"),
           param_int("virtual_views", 6, 1, 32, "K virtual depth views around p* whose samples are pooled"),
           param_int("view_pixels", 64, 16, 512, "side of each virtual depth image (px)"),
+          param_double("normal_radius", 0.01, 0.002, 0.05, "neighbourhood of PCL's normal estimation on the virtual views (m)"),
           param_double("target_radius", 0.03, 0.005, 0.2, "r: target surface within r of p* (m)"),
           param_double("friction_cone", 20.0, 1.0, 60.0, "half-angle of the friction cone (deg)"),
           param_int("seeds", 120, 1, 10000, "contact seeds per virtual view"),
@@ -83,6 +84,7 @@ void Antipodal::configure(const Params& p, Context&) {
   options_.virtual_views = static_cast<int>(p.get_int("virtual_views"));
   options_.view_pixels = static_cast<int>(p.get_int("view_pixels"));
   options_.target_radius = p.get_double("target_radius");
+  options_.normal_radius = p.get_double("normal_radius");
   options_.friction_cone_deg = p.get_double("friction_cone");
   options_.seeds = static_cast<int>(p.get_int("seeds"));
   options_.approaches = static_cast<int>(p.get_int("approaches"));

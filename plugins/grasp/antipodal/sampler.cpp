@@ -241,8 +241,46 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
       if (int(clusters[std::size_t(c)].indices.size()) >= o.min_cluster) tc = c;
     }
     if (!box && tc >= 0) {
+      // The target's own underside: a round object's lower half, seen past its
+      // widest part, is rendered apart from its top (a sparse band at the
+      // equator). A component below the target's, under its footprint and
+      // within two tolerances of it, is the same object, not a neighbour
+      // (a neighbour stands beside it, its middle outside the footprint).
+      std::vector<char> joined(clusters.size(), 0);
+      joined[std::size_t(tc)] = 1;
+      {
+        pcl::PointCloud<pcl::PointXYZ>::Ptr own(new pcl::PointCloud<pcl::PointXYZ>);
+        Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
+        double mean_z = 0;
+        for (int i : clusters[std::size_t(tc)].indices) {
+          const auto& a = (*above)[std::size_t(i)];
+          own->push_back(a);
+          lo = lo.cwiseMin(Vec3(a.x, a.y, a.z)), hi = hi.cwiseMax(Vec3(a.x, a.y, a.z));
+          mean_z += a.z;
+        }
+        mean_z /= double(own->size());
+        pcl::KdTreeFLANN<pcl::PointXYZ> own_tree;
+        own_tree.setInputCloud(own);
+        std::vector<int> k1(1);
+        std::vector<float> k1d(1);
+        for (std::size_t c = 0; c < clusters.size(); ++c) {
+          if (joined[c] || int(clusters[c].indices.size()) < o.min_cluster) continue;
+          Vec3 mean = Vec3::Zero();
+          double top = -1e9, gap = 1e9;
+          for (int i : clusters[c].indices) {
+            const auto& a = (*above)[std::size_t(i)];
+            mean += Vec3(a.x, a.y, a.z);
+            top = std::max(top, double(a.z));
+            if (own_tree.nearestKSearch(a, 1, k1, k1d) == 1) gap = std::min(gap, std::sqrt(double(k1d[0])));
+          }
+          mean /= double(clusters[c].indices.size());
+          if (top < mean_z && gap < 2 * o.cluster_tolerance && mean.x() > lo.x() && mean.x() < hi.x() &&
+              mean.y() > lo.y() && mean.y() < hi.y())
+            joined[c] = 1;
+        }
+      }
       for (std::size_t j = 0; j < above->size(); ++j)
-        if (cluster_of[j] == tc) {
+        if (joined[std::size_t(cluster_of[j])]) {
           const std::size_t i = above_index[j];
           label[i] = TargetObject;
           is_target[i] = (P(i) - p_star).norm() <= o.target_radius;
