@@ -117,6 +117,25 @@ TEST(Antipodal, FullyUnknownTargetAbstainsWithAReason) {
   EXPECT_EQ(p.reason, "abstain: no observed surface within 30 mm of p* (the target is unobserved)");
 }
 
+// Surface observed around p* but none within r of it (a handle whose depth the
+// sensor lost at its edges): a closer view is asked for while the budget
+// allows, then abstention; never a grasp.
+TEST(Antipodal, NoSurfaceAtAnObservedPointAsksForARefinementViewThenAbstains) {
+  Episode e("single_cylinder.yaml", 1);
+  WithRobot ctx(e.grasp_h.context(), &e.driver);
+  const Vec3 above = e.p_star + Vec3(0, 0, 0.1);  // in free space over the can
+  const GraspProposal p = e.grasps.generate({*e.map, above, nullptr, &e.frame, true}, ctx);
+  EXPECT_TRUE(e.grasps.last_sample().target.empty());
+  EXPECT_GE(e.grasps.last_sample().cloud.size(), 10u);
+  ASSERT_TRUE(p.refine.has_value()) << p.reason;
+  EXPECT_FALSE(p.plan.has_value());
+  EXPECT_EQ(p.reason.rfind("refinement view requested: no observed target surface within 30 mm of p*", 0), 0u) << p.reason;
+  const GraspProposal q = e.grasps.generate({*e.map, above, nullptr, &e.frame, false}, ctx);
+  EXPECT_FALSE(q.refine.has_value());
+  EXPECT_FALSE(q.plan.has_value());
+  EXPECT_EQ(q.reason, "abstain: no observed surface within 30 mm of p* (the target is unobserved); view budget spent");
+}
+
 TEST(Antipodal, CandidatesAreDeterministicForASeed) {
   const auto sample_of = [](std::uint64_t seed) {
     Episode e("single_box.yaml", 1);  // same scene and render noise
