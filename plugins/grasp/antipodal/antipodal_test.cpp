@@ -53,11 +53,11 @@ TEST(Antipodal, LiftsASphere) { lifts_in_nine_of_ten("single_sphere.yaml"); }
 //   the unobserved gap between them, or a rim pinch at the handle's root), and
 //   that wall lies within r = 3 cm of p* on the handle, so it counts as target
 //   surface; counting only the surface each finger meets first made it 2 of 10.
-// - the pear in 0 (abstains every time): of ~660 seeds per call only 0-4 give an
-//   antipodal pair (300-400 axes reach a far side never observed, the rest meet
-//   it outside the 20 deg cone), and the straight-down extent grasps are
-//   rejected for side faces outside the cone (8-14 of 20) or another component
-//   between the fingers (4-17), after both refinement views.
+// - the pear in 6 (0 before its underside was joined to it: its lower half, a
+//   component of its own, stood "between the fingers" of every extent grasp);
+//   3 abstain (of ~660 seeds per call only 0-1 give an antipodal pair, 320-370
+//   axes reach a far side never observed, and 6-10 extent grasps still meet
+//   another component), 1 slips from a 49 mm opening.
 // Run with --gtest_also_run_disabled_tests; BCSE_GRASP_TEST_OUT=<dir> writes the
 // grasps_<n>.png pictures of the last trial there.
 TEST(Antipodal, DISABLED_LiftsAMugByItsHandle) { lifts_in_nine_of_ten("single_mug.yaml"); }
