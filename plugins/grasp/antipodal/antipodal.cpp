@@ -144,7 +144,7 @@ std::optional<ViewCandidate> Antipodal::refinement_view(const LocalGeometry& geo
   int order = 0;
   // Farther views keep the wrist above the mapped volume, where unknown space does not block it.
   for (const double dist : {refine_distance_, refine_distance_ + 0.1, refine_distance_ + 0.2})
-  for (const double el : {90.0, 75.0, 60.0, 40.0})  // ties go to views from above (into cups, past handles)
+  for (const double el : {75.0, 60.0, 40.0})  // ties go to views from above (into cups, past handles)
     for (int a = 0; a < (el == 90.0 ? 1 : 12); ++a, ++order) {
       const double az = 2 * std::numbers::pi * a / 12;
       const Vec3 dir(std::cos(el * kDeg) * std::cos(az), std::cos(el * kDeg) * std::sin(az), std::sin(el * kDeg));
