@@ -274,20 +274,17 @@ void SimRobotDriver::reset(const EpisodeSpec& episode, Context&) {
   // known (a shelf's model, as shelf picking gives it); everything else only
   // through a map. Refusals name them "table" and "known furniture", never by name.
   known_.clear();
-  for (size_t i = 0; i < scene_->bodies.size(); ++i) {
-    const world::Body& body = scene_->bodies[i];
-    const bool furniture = body.kind == world::BodyKind::Occluder && body.known;
-    if (body.kind != world::BodyKind::Table && !furniture) continue;
-    for (auto& o : collision_scene(*scene_, world_->poses(), {})) {
-      if (o.name != body.name) continue;
-      if (furniture) {
-        o.name = "known furniture";
-        known_.push_back(std::move(o));
-        continue;
-      }
+  for (auto& o : collision_scene(*scene_, world_->poses(), {})) {  // the scene's solids, converted once
+    const int i = scene_->find(o.name);
+    if (i < 0) continue;
+    const world::Body& body = scene_->bodies[size_t(i)];
+    if (body.kind == world::BodyKind::Occluder && body.known) {
+      o.name = "known furniture";
+      known_.push_back(std::move(o));
+    } else if (body.kind == world::BodyKind::Table) {
       o.name = "table";
       known_.push_back(std::move(o));
-      const auto box = world::part_box(scene_->bodies[i], -1, world_->poses()[i]);
+      const auto box = world::part_box(body, -1, world_->poses()[size_t(i)]);
       table_top_ = box.center.z() + 0.5 * (box.rotation.cwiseAbs() * box.extents).z();
     }
   }
