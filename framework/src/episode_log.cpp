@@ -133,6 +133,9 @@ std::string timing_line(const EpisodeKey& key, const EpisodeResult& r, const fs:
   ordered_json steps = ordered_json::array();
   for (const auto& s : r.steps) steps.push_back({{"step", s.path}, {"op", s.stage + "." + s.op}, {"ms", s.millis}});
   j["steps"] = steps;
+  ordered_json resets = ordered_json::object();
+  for (const auto& [stage, ms] : r.reset_millis) resets[stage] = ms;
+  j["reset_ms"] = resets;
   j["record"] = record_dir.string();
   return j.dump() + "\n";
 }

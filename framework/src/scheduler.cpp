@@ -352,8 +352,10 @@ RunSummary run_pipeline(const Pipeline& p, const Registry& registry, const RunOp
       r.spec.seed = episode_seed(opt.seed, fs::path(r.spec.scene).filename().string(), r.spec.query, opt.trial);
       for (auto& [n, i] : inst) i.ctx->begin(r.spec.seed, ep_dir, &readers);
       for (auto& [n, i] : inst) {
+        const auto reset_start = Clock::now();
         try {
           i.stage->reset(r.spec, *i.ctx);
+          r.reset_millis.emplace_back(n, std::chrono::duration<double, std::milli>(Clock::now() - reset_start).count());
         } catch (const std::exception& e) {
           throw StepFailure("reset of stage '" + n + "': " + e.what());
         } catch (...) {

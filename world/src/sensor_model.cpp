@@ -156,37 +156,47 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
   const double a_corr = std::sqrt(std::clamp(m.noise_correlation, 0.0, 1.0));
   const bool have_surface = surf.cos_view.size() == ideal.size() && surf.albedo.size() == ideal.size();
 
-  // Stereo occlusion, row by row from the right: a point lands at x_r = x - fB/z in the right
-  // imager; it is hidden there when a point to its right lands further left (a nearer surface).
-  std::vector<std::uint8_t> occluded(ideal.size(), 0);
-  if (sw.holes && m.occlusion && fB > 0) {
-    tbb::parallel_for(0, H, [&](int y) {
-      double min_xr = std::numeric_limits<double>::infinity();
-      for (int x = W - 1; x >= 0; --x) {
-        const float z = ideal[static_cast<std::size_t>(y) * W + x];
-        if (!(z > 0)) continue;
-        const double xr = x - fB / z;
-        if (min_xr < xr - 0.25) occluded[static_cast<std::size_t>(y) * W + x] = 1;
-        min_xr = std::min(min_xr, xr);
-      }
-      const int grow = static_cast<int>(std::lround(m.occlusion_margin));
-      if (grow > 0) {
-        std::uint8_t* row = &occluded[static_cast<std::size_t>(y) * W];
-        std::vector<std::uint8_t> band(row, row + W);
-        for (int x = 0; x < W; ++x)
-          if (band[static_cast<std::size_t>(x)])
-            for (int k = std::max(0, x - grow); k <= std::min(W - 1, x + grow); ++k) row[k] = 1;
-      }
-    });
-  }
+  const bool occlusion = sw.holes && m.occlusion && fB > 0;
+  const int grow = static_cast<int>(std::lround(m.occlusion_margin));
+  const bool quantise = m.depth_unit > 0;
 
+  // Row by row; each row in two passes. The first decides every pixel's fate (occlusion band,
+  // holes, edges, flying pixels) and leaves the survivors' depth and disparity error in row
+  // buffers; the second runs the divisions of the noise model and the quantisation over them
+  // without branches between, so consecutive pixels' division chains overlap in the core.
   tbb::parallel_for(tbb::blocked_range<int>(0, H, 8), [&](const tbb::blocked_range<int>& rows) {
-    for (int y = rows.begin(); y != rows.end(); ++y)
+    std::vector<std::uint8_t> occluded(static_cast<std::size_t>(W));
+    std::vector<std::uint8_t> band(static_cast<std::size_t>(W));
+    std::vector<int> keep_x(static_cast<std::size_t>(W));
+    std::vector<double> keep_z(static_cast<std::size_t>(W)), keep_e(static_cast<std::size_t>(W));
+    for (int y = rows.begin(); y != rows.end(); ++y) {
+      const float* row_ideal = &ideal[static_cast<std::size_t>(y) * W];
+      float* row_out = &depth.data[static_cast<std::size_t>(y) * W];
+      // Stereo occlusion, from the right: a point lands at x_r = x - fB/z in the right imager; it
+      // is hidden there when a point to its right lands further left (a nearer surface).
+      std::fill(occluded.begin(), occluded.end(), std::uint8_t{0});
+      if (occlusion) {
+        double min_xr = std::numeric_limits<double>::infinity();
+        for (int x = W - 1; x >= 0; --x) {
+          const float z = row_ideal[x];
+          if (!(z > 0)) continue;
+          const double xr = x - fB / z;
+          if (min_xr < xr - 0.25) occluded[static_cast<std::size_t>(x)] = 1;
+          min_xr = std::min(min_xr, xr);
+        }
+        if (grow > 0) {
+          band = occluded;
+          for (int x = 0; x < W; ++x)
+            if (band[static_cast<std::size_t>(x)])
+              for (int k = std::max(0, x - grow); k <= std::min(W - 1, x + grow); ++k) occluded[static_cast<std::size_t>(k)] = 1;
+        }
+      }
+      int kept = 0;
       for (int x = 0; x < W; ++x) {
         const std::size_t i = static_cast<std::size_t>(y) * W + x;
-        double z = ideal[i];
+        double z = row_ideal[x];
         if (!(z > 0)) continue;
-        bool valid = !occluded[i];
+        bool valid = !occluded[static_cast<std::size_t>(x)];
         // One hash per pixel: its top 16 bits pick the white noise, two 24-bit fields the edge draws.
         const std::uint64_t h = mix(seed ^ kWhite, frame, i);
         // The neighbour across the largest depth jump (a silhouette against nothing counts too).
@@ -215,20 +225,31 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
           if (valid && edge && bits24(h, 24) < m.edge_invalid) valid = false;
         }
         if (!valid) {
-          depth.data[i] = 0.f;
+          row_out[x] = 0.f;
           continue;
         }
+        double e = 0;
         if (sw.noise) {
           if (edge && partner > 0 && bits24(h, 0) < m.flying)
             z += (0.15 + 0.7 * uniform(seed ^ kFlying, frame, i)) * (partner - z);
-          const double e = m.sigma_d * (a_white * gauss[h >> 48] + a_corr * noise_field.at(x, y));
-          const double d = fB / z + e;
+          e = m.sigma_d * (a_white * gauss[h >> 48] + a_corr * noise_field.at(x, y));
+        }
+        keep_x[static_cast<std::size_t>(kept)] = x;
+        keep_z[static_cast<std::size_t>(kept)] = z;
+        keep_e[static_cast<std::size_t>(kept)] = e;
+        ++kept;
+      }
+      for (int k = 0; k < kept; ++k) {
+        double z = keep_z[static_cast<std::size_t>(k)];
+        if (sw.noise) {
+          const double d = fB / z + keep_e[static_cast<std::size_t>(k)];
           z = d > 0 ? fB / d : 0;
         }
         if (z < K.min_depth || z > K.max_depth) z = 0;
-        if (z > 0 && m.depth_unit > 0) z = round_positive(z / m.depth_unit) * m.depth_unit;
-        depth.data[i] = static_cast<float>(z);
+        if (z > 0 && quantise) z = round_positive(z / m.depth_unit) * m.depth_unit;
+        row_out[keep_x[static_cast<std::size_t>(k)]] = static_cast<float>(z);
       }
+    }
   });
 
   if (color && sw.noise && m.color_sigma > 0) {

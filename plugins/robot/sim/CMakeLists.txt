@@ -26,5 +26,6 @@ if(BCSE_BUILD_BENCHMARKS)
   add_executable(bench_robot_sim bench_sim_driver.cpp)
   target_link_libraries(bench_robot_sim PRIVATE bcse_robot_sim_objects benchmark::benchmark)
   target_compile_definitions(bench_robot_sim PRIVATE
-    BCSE_ROBOT_SIM_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/test_scenes")
+    BCSE_ROBOT_SIM_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/test_scenes"
+    BCSE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 endif()

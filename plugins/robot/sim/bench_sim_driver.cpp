@@ -1,5 +1,6 @@
 // robot_driver.sim motion checks against a 1 cm map (what view generators pay
-// per candidate) and the map's conversion into collision boxes.
+// per candidate), the map's conversion into collision boxes, and the episode
+// reset (scene load, settling, observation pose, the history video).
 #include "sim_driver.hpp"
 #include "true_geometry_map.hpp"
 
@@ -7,6 +8,8 @@
 #include <bcse/world/ground_truth.hpp>
 
 #include <benchmark/benchmark.h>
+
+#include <ctime>
 
 using namespace bcse;
 using bcse::robot_sim::SimRobotDriver;
@@ -85,6 +88,28 @@ void BM_NewMapRevision(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_NewMapRevision)->Unit(benchmark::kMillisecond);
+
+// The reset every episode pays, with the driver's defaults (sensor noise on, the
+// history at its own speed) on one scene of each shipped set. Issue 7's goal is
+// under 2 s wall on two idle cores; process CPU over all threads is reported
+// too, since wall time on a shared machine says little.
+void BM_EpisodeReset(benchmark::State& state) {
+  static const char* kScenes[] = {"default.yaml", "visible/visible_1.yaml", "occluded/occluded_1.yaml",
+                                  "heavy_occlusion/heavy_occlusion_1.yaml"};
+  const std::string scene = std::string(BCSE_SCENES_DIR) + "/" + kScenes[state.range(0)];
+  bcse::testing::StageHarness h = bcse::testing::StageHarness::of<SimRobotDriver>({{"scene", scene}});
+  auto& d = static_cast<SimRobotDriver&>(h.stage());
+  double cpu_s = 0;
+  for (auto _ : state) {
+    const std::clock_t c0 = std::clock();
+    h.reset();
+    cpu_s += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  }
+  state.counters["frames"] = static_cast<double>(d.history(h.context()).frames.size());
+  state.counters["process_cpu_s"] = cpu_s / static_cast<double>(state.iterations());
+  state.SetLabel(kScenes[state.range(0)]);
+}
+BENCHMARK(BM_EpisodeReset)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 
 }  // namespace
 

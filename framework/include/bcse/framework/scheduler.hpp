@@ -58,6 +58,9 @@ struct EpisodeResult {
   std::vector<std::string> evaluation_ground_truth_readers;
   std::string values_json;  ///< recorded values, as a JSON object
   double millis = 0;
+  /// Wall time of each stage's reset (world loading, history rendering), in
+  /// stage order; timings only, never in the deterministic records.
+  std::vector<std::pair<std::string, double>> reset_millis;
 };
 
 struct RunSummary {
