@@ -86,6 +86,14 @@ TEST(Bench, SmallBenchWritesEveryOutputAndSameBytesAtAnyJobs) {
     EXPECT_TRUE(e["results"]["views"].is_number_integer());
     EXPECT_EQ(e["results"]["success"], e["status"] == "success");
   }
+  // Timings say what each episode's reset cost, per stage (the driver's is world loading and
+  // the history), and stay out of the deterministic records.
+  for (const auto& t : lines_of(a / "timings.jsonl")) {
+    ASSERT_TRUE(t["reset_ms"].is_object()) << t.dump();
+    for (const char* stage : {"robot", "hazard", "sensor", "counter"}) EXPECT_TRUE(t["reset_ms"].contains(stage)) << t.dump();
+    for (const auto& [stage, ms] : t["reset_ms"].items()) EXPECT_GE(ms.get<double>(), 0.0) << stage;
+  }
+  EXPECT_EQ(bytes.find("reset_ms"), std::string::npos);
   // Every pipeline meets the same trials: the seed depends on scene, query and trial only.
   EXPECT_EQ(eps[0]["seed"], eps[8]["seed"]);
   EXPECT_NE(eps[0]["seed"], eps[1]["seed"]);
