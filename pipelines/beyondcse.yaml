@@ -2,7 +2,8 @@
 # perception (video reasoning, then, when the target is hidden, a TSDF map, an
 # event-prior belief over the admissible workspace Omega, feasible belief-guided
 # views scored by Eq. 5, executed, integrated, Point on every new view, Eq. 6
-# updates), the same grasp stack as the main job: grasp validation by
+# updates; a target Point sees where the depth has a hole does not end the
+# search: the next view may lift it), the same grasp stack as the main job: grasp validation by
 # grasp_generator.antipodal in the sub-program grasp_target (a feasible plan, a
 # target-centred refinement view that counts against view_budget, or abstention
 # with its reason). ablations/topdown_grasps.yaml keeps grasp.topdown.
@@ -262,18 +263,23 @@ program:
                     in: {frame: frame}
                   - if: visible
                     then:
-                      - set: {stop: true}
                       - call: lift.lift         # point (p*), valid
                         in: {frame: frame}
-                      - call: localization.check
-                        out: {inside: localized}
                       - if: valid
                         then:
+                          - set: {stop: true}
+                          - call: localization.check
+                            out: {inside: localized}
                           - run: grasp_target
                             in: {point: point, frame: frame, views: views, view_budget: view_budget}
-                        else:
-                          - call: no_point.get
+                        else:                   # seen, but its pixel has no depth (a hole, the stereo
+                          - call: no_point.get  # shadow): the search goes on for a view that lifts it
                             out: {value: reason}
+                          - set: {missed: false}
+                          - call: belief.update
+                            in: {frame: frame, missed: missed}
+                          - call: belief_mass.track
+                            out: {mass: target_mass, rising: mass_rising}
                     else:
                       - set: {missed: true}
                       - call: belief.update     # Eq. 6 in place

@@ -187,17 +187,17 @@ program:
                         in: {frame: frame}
                       - if: visible
                         then:
-                          - set: {stop: true}
                           - call: lift.lift         # point (p*), valid
                             in: {frame: frame}
-                          - call: localization.check
-                            out: {inside: localized}
                           - if: valid
                             then:
+                              - set: {stop: true}
+                              - call: localization.check
+                                out: {inside: localized}
                               - run: grasp_target
                                 in: {point: point, frame: frame, box: true_box, views: views, view_budget: view_budget}
-                            else:
-                              - call: no_point.get
+                            else:                   # seen, but no depth at its pixel: the search goes on,
+                              - call: no_point.get  # as the method's does
                                 out: {value: reason}
 result:
   success: success
