@@ -30,23 +30,55 @@ std::vector<Vec3> belief_regions(const Belief& b, double block, int count) {
     double m = 0;
     Vec3 s = Vec3::Zero();
   };
-  std::map<std::array<int, 3>, Acc> blocks;  // ordered: deterministic ties
+  using Key = std::array<int, 3>;
+  std::map<Key, Acc> blocks;  // ordered: deterministic ties
+  Acc all;
   for (std::size_t i = 0; i < b.size(); ++i) {
     const Vec3 p = b.point(i);
-    const std::array<int, 3> key{int(std::floor(p.x() / block)), int(std::floor(p.y() / block)),
-                                 int(std::floor(p.z() / block))};
+    const Key key{int(std::floor(p.x() / block)), int(std::floor(p.y() / block)), int(std::floor(p.z() / block))};
     Acc& a = blocks[key];
     a.m += b.weights[i];
     a.s += b.weights[i] * p;
+    all.m += b.weights[i];
+    all.s += b.weights[i] * p;
   }
-  std::vector<std::pair<double, Vec3>> ranked;
-  for (const auto& [k, a] : blocks)
-    if (a.m > 0) ranked.emplace_back(a.m, a.s / a.m);
-  std::stable_sort(ranked.begin(), ranked.end(), [](auto& x, auto& y) { return x.first > y.first; });
+  if (!(all.m > 0)) return {};
+  const Vec3 centroid = all.s / all.m;
+  // Each block scored by the mass of its 3x3x3 neighbourhood, at that
+  // neighbourhood's centroid: a peaked belief keeps its peak, and a flat one
+  // (no event prior, or a long update history) prefers the middle of large
+  // unresolved volumes to the thin rims of small ones. Near-equal scores (2%
+  // bins of the best) go to the block nearest the belief's centroid: a flat
+  // belief's ties are otherwise broken by block order, i.e. towards a corner.
+  struct Region {
+    double m;
+    Vec3 c;
+    int bin;
+    double d;
+  };
+  std::vector<Region> ranked;
+  double best = 0;
+  for (const auto& [k, a] : blocks) {
+    if (!(a.m > 0)) continue;
+    Acc n;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz)
+          if (const auto it = blocks.find(Key{k[0] + dx, k[1] + dy, k[2] + dz}); it != blocks.end()) {
+            n.m += it->second.m;
+            n.s += it->second.s;
+          }
+    const Vec3 c = n.s / n.m;
+    ranked.push_back({n.m, c, 0, (c - centroid).norm()});
+    best = std::max(best, n.m);
+  }
+  for (Region& r : ranked) r.bin = int(std::floor(50.0 * (1.0 - r.m / best)));
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const Region& x, const Region& y) { return x.bin != y.bin ? x.bin < y.bin : x.d < y.d; });
   std::vector<Vec3> out;
-  for (const auto& [m, c] : ranked) {
+  for (const Region& r : ranked) {
     if (int(out.size()) >= count) break;
-    if (std::all_of(out.begin(), out.end(), [&](const Vec3& o) { return (o - c).norm() >= block; })) out.push_back(c);
+    if (std::all_of(out.begin(), out.end(), [&](const Vec3& o) { return (o - r.c).norm() >= block; })) out.push_back(r.c);
   }
   return out;
 }

@@ -17,8 +17,10 @@ Pose look_at(const Vec3& eye, const Vec3& target);
 /// Eye on a sphere: elevation above the horizontal plane, azimuth about +z (radians).
 Vec3 on_sphere(const Vec3& centre, double radius, double elevation, double azimuth);
 
-/// Mass centroids of the heaviest blocks of the belief (blocks of `block` metres),
-/// heaviest first, at most `count`, at least `block` apart.
+/// Regions to look at: blocks of `block` metres scored by the belief mass of their
+/// 3x3x3 neighbourhood, at that neighbourhood's mass centroid; heaviest first
+/// (scores within 2% of each other: nearest the belief's centroid first), at most
+/// `count`, at least `block` apart.
 std::vector<Vec3> belief_regions(const Belief& b, double block, int count);
 
 struct Feasibility {

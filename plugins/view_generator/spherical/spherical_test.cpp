@@ -85,6 +85,20 @@ TEST(BeliefRegions, HeaviestBlockFirstAtItsMassCentroid) {
   EXPECT_GE((r[1] - r[0]).norm(), 0.06);
 }
 
+// A flat belief (no event prior) over a 0.6 x 0.6 m unknown slab: every block
+// weighs the same, and block order used to put the first region in the corner
+// nearest the origin (0.03, 0.03), where views look at the slab's rim. The
+// neighbourhood mass and the tie rule put it in the middle.
+TEST(BeliefRegions, AFlatBeliefIsLookedAtInTheMiddleOfItsVolumeNotAtACorner) {
+  const VoxelGrid g = GridMap::make(Vec3(0, 0, 0), 0.01, 60, 60, 12, Cell::Unknown);
+  const auto cells = admissible_cells(g, 0.0);
+  const Belief b = make_belief(g.lattice, cells, std::vector<double>(cells.size(), 1.0), {});
+  const auto r = views::belief_regions(b, 0.06, 3);
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_LT(Eigen::Vector2d(r[0].x() - 0.3, r[0].y() - 0.3).norm(), 0.07) << r[0].transpose();
+  for (const Vec3& c : r) EXPECT_GT(std::min(c.x(), c.y()), 0.12) << "a region on the slab's rim: " << c.transpose();
+}
+
 TEST(Feasibility, KeepsReachableViewsOutsideBlockedCellsWithinTheCheckBudget) {
   // Workspace: a 0.4 m cube of unknown space in front of the base.
   VoxelGrid g = GridMap::make(Vec3(0.2, -0.2, 0), 0.01, 40, 40, 40, Cell::Unknown);
