@@ -26,9 +26,12 @@ target_compile_definitions(framework_tests PRIVATE
   BCSE_PROJECT_PIPELINES="${PROJECT_SOURCE_DIR}/pipelines"
   BCSE_PLUGIN_DIR="${BCSE_PLUGIN_OUTPUT_DIR}"
   BCSE_BIN="${CMAKE_BINARY_DIR}/bin/bcse")
-# The main job twice on the built-in scene (minutes under the sanitizers): slow.
-gtest_discover_tests(framework_tests TEST_FILTER "-Cli.SameSeedSameResultsBytes" PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
-gtest_discover_tests(framework_tests TEST_FILTER "Cli.SameSeedSameResultsBytes" PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
+# The main job twice on the built-in scene (minutes under the sanitizers) and a
+# generated scene's solvability check: slow.
+gtest_discover_tests(framework_tests TEST_FILTER "-Cli.SameSeedSameResultsBytes:Cli.SceneGenerateSkipsASeedWithNoValidSceneAndWritesTheNext"
+  PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(framework_tests TEST_FILTER "Cli.SameSeedSameResultsBytes:Cli.SceneGenerateSkipsASeedWithNoValidSceneAndWritesTheNext"
+  PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
 
 # The SDK as a third party sees it: install, build the plugin template out of
 # tree, run its own test, then load it from a pipeline.

@@ -102,6 +102,24 @@ TEST(Cli, SameSeedSameResultsBytes) {
   EXPECT_EQ(slurp(a / "results.json"), slurp(b / "results.json"));
 }
 
+// The README's `scene generate --kind occluded --seed 7 --count 5`: seed 7's draws fit
+// in none of their 40 attempts (measured), and the command used to stop there with an
+// error. It reports the seed, skips it and writes the next: label slow (the arm's
+// solvability check of each written scene takes seconds).
+TEST(Cli, SceneGenerateSkipsASeedWithNoValidSceneAndWritesTheNext) {
+  const fs::path out = fs::temp_directory_path() / ("bcse-cli-generate-" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const fs::path err = err_file();
+  const Result r = bcse("scene generate --kind occluded --seed 7 --count 1 --out " + out.string(), err.string());
+  EXPECT_EQ(r.code, 0) << slurp(err);
+  EXPECT_EQ(r.out, (out / "occluded_8.yaml").string() + "\n");
+  EXPECT_NE(slurp(err).find("seed 7 skipped: generate_scene(7, occluded): no valid scene in 40 attempts"), std::string::npos)
+      << slurp(err);
+  EXPECT_FALSE(fs::exists(out / "occluded_7.yaml"));
+  EXPECT_EQ(bcse("scene check " + (out / "occluded_8.yaml").string()).code, 0);
+  fs::remove_all(out);
+}
+
 TEST(Cli, NegativeSeedIsAUsageError) {
   const fs::path kErr = err_file();
   EXPECT_EQ(bcse("run --seed -1", kErr.string()).code, 2);

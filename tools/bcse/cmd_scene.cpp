@@ -35,7 +35,10 @@ Command add_scene_command(CLI::App& app) {
   generate->add_option("--seed", o->seed, "seed of the first scene");
   generate->add_option("--kind", o->kind, "visible, occluded or heavy_occlusion")
       ->check(CLI::IsMember({"visible", "occluded", "heavy_occlusion"}));
-  generate->add_option("--count", o->count, "how many scenes (seeds seed, seed+1, ...)")->check(CLI::PositiveNumber);
+  generate->add_option("--count", o->count,
+                       "how many scenes (seeds seed, seed+1, ...; a seed with no valid scene is reported and "
+                       "skipped, at most 4 x count of them)")
+      ->check(CLI::PositiveNumber);
   generate->add_option("--out", o->out, "output folder")->required();
 #ifdef BCSE_HAVE_REACH
   generate->add_flag("--no-reach", o->no_reach, "skip the arm's solvability check (scene check --reach) of each scene");
@@ -78,8 +81,21 @@ Command add_scene_command(CLI::App& app) {
                   };
                 }
 #endif
-                for (int i = 0; i < o->count; ++i)
-                  std::cout << world::generate_scene(o->seed + i, kind, o->out, accept).string() << "\n";
+                // Many seeds' draws do not fit (the shipped sets skip them): the next seed is
+                // tried, so `--count N` writes N scenes; a run of misses is bounded.
+                int written = 0, skipped = 0;
+                for (std::uint64_t s = o->seed; written < o->count; ++s) {
+                  try {
+                    std::cout << world::generate_scene(s, kind, o->out, accept).string() << std::endl;
+                    ++written;
+                  } catch (const world::NoValidScene& e) {
+                    std::cerr << "seed " << s << " skipped: " << e.what() << "\n";
+                    if (++skipped >= 4 * o->count)
+                      throw std::runtime_error(std::to_string(skipped) + " seeds from " + std::to_string(o->seed) +
+                                               " had no valid scene; " + std::to_string(written) + " of " +
+                                               std::to_string(o->count) + " written");
+                  }
+                }
               } else if (check->parsed()) {
                 bool ok = true;
                 for (const auto& f : o->files) {

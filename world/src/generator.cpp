@@ -515,7 +515,7 @@ std::filesystem::path generate_scene(std::uint64_t seed, SceneKind kind, const s
     }
     return path;
   }
-  throw std::runtime_error("generate_scene(" + std::to_string(seed) + ", " + to_string(kind) + "): no valid scene in " +
+  throw NoValidScene("generate_scene(" + std::to_string(seed) + ", " + to_string(kind) + "): no valid scene in " +
                            std::to_string(attempts) + " attempts (last: " + last_problem + ")");
 }
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,10 +19,15 @@ const char* to_string(SceneKind kind);
 /// needs the robot library): "" accepts it, anything else is the problem and rejects it.
 using SceneAcceptor = std::function<std::string(const std::filesystem::path& candidate)>;
 
+/// No attempt for a seed gave a scene that passes every check (the seed's draws do not fit).
+class NoValidScene : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// Writes a procedurally generated, validated scene file into `out_dir` and returns its path.
 /// The scene's queries are checked by rendering: targets visible (Visible) or hidden from the
 /// observation pose (Occluded) and also from above (HeavyOcclusion); then by `accept`, if given.
-/// Throws std::runtime_error when no attempt of `attempts` passes.
+/// Throws NoValidScene when no attempt of `attempts` passes (other std::runtime_errors: I/O).
 std::filesystem::path generate_scene(std::uint64_t seed, SceneKind kind, const std::filesystem::path& out_dir,
                                      const SceneAcceptor& accept = {}, int attempts = 40);
 
