@@ -466,7 +466,8 @@ std::optional<SimRobotDriver::GraspPlan> SimRobotDriver::plan_grasp(const Grasp&
 }
 
 std::optional<SimRobotDriver::GraspPlan> SimRobotDriver::plan_either(const Grasp& requested, const Map* map, Grasp& g,
-                                                                     std::string& first_reason, Context& ctx) {
+                                                                     std::string& first_reason, Context& ctx,
+                                                                     std::vector<std::string>* logged) {
   // A parallel-jaw grasp turned half a turn about its approach is the same grasp.
   Grasp flipped = requested;
   flipped.T_base_grasp.linear() = requested.T_base_grasp.linear() * Eigen::AngleAxisd(std::numbers::pi, Vec3::UnitZ()).toRotationMatrix();
@@ -485,8 +486,14 @@ std::optional<SimRobotDriver::GraspPlan> SimRobotDriver::plan_either(const Grasp
     s << "grasp at (" << t.x() << ", " << t.y() << ", " << t.z() << ") approach (" << a.x() << ", " << a.y() << ", "
       << a.z() << ") closing (" << y.x() << ", " << y.y() << ", " << y.z() << "): " << reason;
     ctx.log(LogLevel::Debug, s.str());
+    if (logged) logged->push_back(s.str());
   }
   return std::nullopt;
+}
+
+SimRobotDriver::GraspPlanKey SimRobotDriver::grasp_plan_key(const Grasp& requested, const Map* map) const {
+  return {requested.T_base_grasp, requested.width, scene_, map, map ? map->revision() : 0, arm_->joints(),
+          swept_.size(), held_local_.has_value()};
 }
 
 namespace {
@@ -506,9 +513,15 @@ bcse::MotionResult SimRobotDriver::check_grasp(const Grasp& requested, const Map
   const double gripper_value = checker_->gripper_value();
   Grasp g = requested;
   std::string reason;
-  const bool ok = plan_either(requested, map, g, reason, ctx).has_value();
+  CachedGraspPlan found{grasp_plan_key(requested, map), {}, {}, {}};
+  auto plan = plan_either(requested, map, g, reason, ctx, &found.log);
   checker_->set_gripper_value(gripper_value);  // a check leaves the arm's planning state as it was
-  return {ok, ok ? std::string() : reason};
+  if (plan) {  // grasp() of this request in this state runs this plan
+    found.planned = g;
+    found.plan = std::move(*plan);
+    grasp_plan_cache_ = std::move(found);
+  }
+  return {plan.has_value(), plan ? std::string() : reason};
 }
 
 GraspResult SimRobotDriver::grasp(const Grasp& requested, const Map* map, Context& ctx) {
@@ -517,7 +530,17 @@ GraspResult SimRobotDriver::grasp(const Grasp& requested, const Map* map, Contex
   // The whole grasp is planned before anything moves: pre-grasp, approach, lift.
   std::string first_reason;
   Grasp g = requested;
-  const std::optional<GraspPlan> plan = plan_either(requested, map, g, first_reason, ctx);
+  std::optional<GraspPlan> plan;
+  if (grasp_plan_cache_ && grasp_plan_cache_->key == grasp_plan_key(requested, map)) {
+    // check_grasp planned exactly this (planning is deterministic): its motion, not a second planning.
+    for (const auto& line : grasp_plan_cache_->log) ctx.log(LogLevel::Debug, line);
+    g = grasp_plan_cache_->planned;
+    plan = std::move(grasp_plan_cache_->plan);
+    ++grasp_plans_reused_;
+  } else {
+    plan = plan_either(requested, map, g, first_reason, ctx);
+  }
+  grasp_plan_cache_.reset();  // the grasp changes the arm's state
   if (!plan) return {false, false, first_reason};
   checker_->set_gripper_value(model_->gripper_value_for_width(g.width));
 

@@ -42,6 +42,8 @@ class SimRobotDriver final : public RobotDriver {
   world::World& world() { return *world_; }
   robot::SafeArm& arm() { return *arm_; }
   const robot::RobotModel& model() const { return *model_; }
+  /// For tests: grasps whose motion was the plan check_grasp had found (not planned again).
+  std::size_t grasp_plans_reused() const { return grasp_plans_reused_; }
 
  private:
   JointVector observation_configuration(const std::string& file);
@@ -51,7 +53,36 @@ class SimRobotDriver final : public RobotDriver {
   std::optional<GraspPlan> plan_grasp(const Grasp& g, const Map* map, std::string& reason);
   /// plan_grasp for the grasp or its half-turn twin; `g` is the one planned.
   std::optional<GraspPlan> plan_either(const Grasp& requested, const Map* map, Grasp& g, std::string& first_reason,
-                                       Context& ctx);
+                                       Context& ctx, std::vector<std::string>* logged = nullptr);
+  /// What a grasp's plan depends on besides the configuration: the request, the
+  /// episode (its scene, held so its address is not reused), the map and its
+  /// revision, where the arm is, the space it has swept, what it holds.
+  struct GraspPlanKey {
+    Pose T_base_grasp = Pose::Identity();
+    double width = 0;
+    std::shared_ptr<const world::Scene> scene;
+    const Map* map = nullptr;
+    std::uint64_t revision = 0;
+    JointVector start;
+    std::size_t swept = 0;
+    bool holding = false;
+    bool operator==(const GraspPlanKey& o) const {
+      return T_base_grasp.matrix() == o.T_base_grasp.matrix() && width == o.width && scene == o.scene &&
+             map == o.map && revision == o.revision && start == o.start && swept == o.swept && holding == o.holding;
+    }
+  };
+  GraspPlanKey grasp_plan_key(const Grasp& requested, const Map* map) const;
+  /// The last plan check_grasp found (the grasp it planned, its motions and the
+  /// debug lines planning logged): grasp() of the same request in the same state
+  /// runs it instead of planning the same motion again.
+  struct CachedGraspPlan {
+    GraspPlanKey key;
+    Grasp planned;
+    GraspPlan plan;
+    std::vector<std::string> log;
+  };
+  std::optional<CachedGraspPlan> grasp_plan_cache_;
+  std::size_t grasp_plans_reused_ = 0;
   /// The planning scene: the table, and the map's cells (less those in `ignore`).
   void use_planning_scene(const Map* map, const std::vector<OrientedBox3>& ignore = {});
   /// Planning-checker allowances: the arm's links through unknown map space

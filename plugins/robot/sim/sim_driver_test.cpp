@@ -452,3 +452,77 @@ TEST(RobotSimDriver, AnArmOfAnotherJointCountIsRefusedAtConfigure) {
   }
   std::filesystem::remove(file);
 }
+
+TEST(RobotSimDriver, GraspRunsThePlanItsCheckFoundUnlessTheStateChanged) {
+  auto h = make_driver();
+  auto& d = driver(h);
+  const auto block_grasp = [&] {
+    const Pose T = d.world().pose(d.world().scene().find("block"));
+    const double yaw = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
+    return top_down({T.translation().x(), T.translation().y(), 0.04}, 0.08, yaw);
+  };
+  struct Outcome {
+    GraspResult r;
+    JointVector q;
+    std::vector<Pose> poses;
+  };
+  const auto outcome = [&](const GraspResult& r) {
+    Outcome o{r, d.joints(h.context()), {}};
+    for (std::size_t i = 0; i < d.world().scene().bodies.size(); ++i) o.poses.push_back(d.world().pose(int(i)));
+    return o;
+  };
+  const auto expect_same = [](const Outcome& a, const Outcome& b) {
+    EXPECT_EQ(a.r.executed, b.r.executed);
+    EXPECT_EQ(a.r.lifted, b.r.lifted);
+    EXPECT_EQ(a.r.reason, b.r.reason);
+    EXPECT_EQ(a.q, b.q) << "the arm ended elsewhere: another motion ran";
+    ASSERT_EQ(a.poses.size(), b.poses.size());
+    for (std::size_t i = 0; i < a.poses.size(); ++i) EXPECT_EQ(a.poses[i].matrix(), b.poses[i].matrix()) << "body " << i;
+  };
+
+  // Planned by grasp() alone: the reference.
+  const Grasp g = block_grasp();
+  const auto map = true_map(d);
+  const Outcome fresh = outcome(d.grasp(g, &map, h.context()));
+  ASSERT_TRUE(fresh.r.lifted) << fresh.r.reason;
+  EXPECT_EQ(d.grasp_plans_reused(), 0u);
+
+  // Checked first: grasp() runs the checked plan, and it is the same motion.
+  h.reset();
+  ASSERT_TRUE(d.check_grasp(g, &map, h.context()).ok);
+  const Outcome reused = outcome(d.grasp(g, &map, h.context()));
+  EXPECT_EQ(d.grasp_plans_reused(), 1u);
+  expect_same(reused, fresh);
+
+  // The map's revision changed after the check (its cells did not): planned again.
+  h.reset();
+  auto changed = true_map(d);
+  ASSERT_TRUE(d.check_grasp(g, &changed, h.context()).ok);
+  const Vec3 corner = changed.bounds().center - 0.49 * changed.bounds().extents;
+  changed.set(corner, changed.state(corner));
+  const Outcome replanned = outcome(d.grasp(g, &changed, h.context()));
+  EXPECT_EQ(d.grasp_plans_reused(), 1u) << "a plan checked on an older map revision was run";
+  expect_same(replanned, fresh);
+
+  // Checked in an earlier episode (the same scene, reset): planned again.
+  h.reset();
+  ASSERT_TRUE(d.check_grasp(g, &map, h.context()).ok);
+  h.reset();
+  expect_same(outcome(d.grasp(g, &map, h.context())), fresh);
+  EXPECT_EQ(d.grasp_plans_reused(), 1u);
+
+  // The arm moved after the check, or another request than the one checked: planned again.
+  h.reset();
+  ASSERT_TRUE(d.check_grasp(g, &map, h.context()).ok);
+  JointVector q = d.joints(h.context());
+  q.back() += 0.05;
+  ASSERT_TRUE(d.move_joints({q}, &map, h.context()).ok);
+  EXPECT_TRUE(d.grasp(g, &map, h.context()).executed);
+  EXPECT_EQ(d.grasp_plans_reused(), 1u);
+  h.reset();
+  ASSERT_TRUE(d.check_grasp(g, &map, h.context()).ok);
+  Grasp other = g;
+  other.width = 0.079;
+  EXPECT_TRUE(d.grasp(other, &map, h.context()).executed);
+  EXPECT_EQ(d.grasp_plans_reused(), 1u);
+}
