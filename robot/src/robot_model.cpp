@@ -143,7 +143,7 @@ void RobotModel::Impl::fill_joints(const LinkChain& c, const JointVector& q, dou
   }
 }
 
-Pose RobotModel::Impl::chain_pose(const LinkChain& c, const JointVector& q, double gripper_value) const {
+KDL::Frame RobotModel::Impl::chain_frame(const LinkChain& c, const JointVector& q, double gripper_value) const {
   std::vector<double> v;
   fill_joints(c, q, gripper_value, v);
   KDL::Frame f = KDL::Frame::Identity();
@@ -152,7 +152,11 @@ Pose RobotModel::Impl::chain_pose(const LinkChain& c, const JointVector& q, doub
     const bool moves = seg.getJoint().getType() != KDL::Joint::Fixed;
     f = f * seg.pose(moves ? v[j++] : 0.0);
   }
-  return to_eigen(f);
+  return f;
+}
+
+Pose RobotModel::Impl::chain_pose(const LinkChain& c, const JointVector& q, double gripper_value) const {
+  return to_eigen(chain_frame(c, q, gripper_value));
 }
 
 // ---------------------------------------------------------------- loading
@@ -294,6 +298,7 @@ std::shared_ptr<const RobotModel> RobotModel::load(const std::string& urdf_path,
   }
 
   impl->config = std::move(config);
+  impl->build_fk_tree();
   return std::shared_ptr<const RobotModel>(new RobotModel(std::move(impl)));
 }
 
@@ -360,10 +365,52 @@ Pose RobotModel::fk(const JointVector& q, const std::string& link, double grippe
   return impl_->chain_pose(impl_->chain_of(link), q, gripper);
 }
 
+void RobotModel::Impl::build_fk_tree() {
+  fk_parent.assign(links.size(), kNoParent);
+  for (size_t i = 0; i < links.size(); ++i) {
+    const LinkChain& c = chains[i];
+    const auto& segs = c.chain.segments;
+    if (!c.reachable || segs.empty()) continue;
+    if (segs.size() == 1) {
+      fk_parent[i] = kFromBase;
+      continue;
+    }
+    const auto it = link_index.find(segs[segs.size() - 2].getName());
+    if (it == link_index.end()) continue;
+    const LinkChain& p = chains[static_cast<size_t>(it->second)];
+    if (p.reachable && p.chain.segments.size() + 1 == segs.size()) fk_parent[i] = it->second;
+  }
+  fk_order.resize(links.size());
+  for (size_t i = 0; i < links.size(); ++i) fk_order[i] = i;
+  std::stable_sort(fk_order.begin(), fk_order.end(), [&](size_t a, size_t b) {
+    return chains[a].chain.segments.size() < chains[b].chain.segments.size();
+  });
+}
+
 std::vector<Pose> RobotModel::fk_all(const JointVector& q, double gripper) const {
-  std::vector<Pose> out(impl_->links.size(), Pose::Identity());
-  for (size_t i = 0; i < impl_->links.size(); ++i) {
-    if (impl_->chains[i].reachable) out[i] = impl_->chain_pose(impl_->chains[i], q, gripper);
+  // One segment product per link on its parent's frame: the same products in
+  // the same order as chain_pose's walk from the base, so the same bits as fk().
+  const Impl& m = *impl_;
+  std::vector<double> v;
+  m.fill_joints(LinkChain{}, q, gripper, v);  // checks q's size
+  std::vector<Pose> out(m.links.size(), Pose::Identity());
+  std::vector<KDL::Frame> frame(m.links.size(), KDL::Frame::Identity());
+  for (const size_t i : m.fk_order) {
+    const LinkChain& c = m.chains[i];
+    if (!c.reachable) continue;
+    const int parent = m.fk_parent[i];
+    if (parent == Impl::kNoParent) {
+      frame[i] = m.chain_frame(c, q, gripper);
+    } else {
+      const KDL::Segment& seg = c.chain.segments.back();
+      double value = 0.0;
+      if (seg.getJoint().getType() != KDL::Joint::Fixed) {
+        const JointSource& s = c.sources.back();
+        value = s.multiplier * (s.source == JointSource::kGripper ? gripper : q[static_cast<size_t>(s.source)]) + s.offset;
+      }
+      frame[i] = (parent == Impl::kFromBase ? KDL::Frame::Identity() : frame[static_cast<size_t>(parent)]) * seg.pose(value);
+    }
+    out[i] = to_eigen(frame[i]);
   }
   return out;
 }

@@ -41,11 +41,19 @@ struct RobotModel::Impl {
   bool gripper_prismatic = false;
   std::vector<int> rigid_group;    ///< per link: links joined only by fixed joints share a group
   std::vector<LinkGeometry> geometry;
+  /// fk_all's tree walk: per link, the link whose chain is this one's less its
+  /// last segment (kFromBase: the chain has one segment; kNoParent: walk the
+  /// whole chain), and the links in an order that puts parents first.
+  static constexpr int kFromBase = -1, kNoParent = -2;
+  std::vector<int> fk_parent;
+  std::vector<size_t> fk_order;
+  void build_fk_tree();
 
   int index_of(const std::string& link) const;
   const LinkChain& chain_of(const std::string& link) const;
   /// Chain joint values for q and the gripper value.
   void fill_joints(const LinkChain& c, const JointVector& q, double gripper, std::vector<double>& out) const;
+  KDL::Frame chain_frame(const LinkChain& c, const JointVector& q, double gripper) const;
   Pose chain_pose(const LinkChain& c, const JointVector& q, double gripper) const;
 };
 

@@ -130,6 +130,25 @@ TEST(RobotModel, GripperMimicMovesBothFingers) {
   EXPECT_NEAR((g.inverse() * l).translation().y(), -w / 2, 1e-9);
 }
 
+TEST(RobotModel, FkOfAllLinksIsBitForBitEachLinksFk) {
+  // fk_all walks the tree once; collision checks and fk() must agree to the bit
+  // (plans are compared byte for byte).
+  auto m = RobotModel::load(default_robot_urdf());
+  const auto names = m->link_names();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0), grip(0.0, 0.05);
+  for (int k = 0; k < 20; ++k) {
+    JointVector q(m->dof());
+    for (double& x : q) x = angle(rng);
+    const double g = grip(rng);
+    const auto all = m->fk_all(q, g);
+    ASSERT_EQ(all.size(), names.size());
+    for (size_t i = 0; i < names.size(); ++i)
+      EXPECT_EQ(all[i].matrix(), m->fk(q, names[i], g).matrix()) << names[i];
+  }
+  EXPECT_THROW(m->fk_all(JointVector(5, 0.0)), std::runtime_error);
+}
+
 TEST(RobotModel, BrokenInputsAreRefusedWithReasons) {
   EXPECT_THROW(RobotModel::load("/nonexistent.urdf"), std::runtime_error);
   RobotModelConfig c;
