@@ -10,7 +10,7 @@ find_package(octomap QUIET)
 find_package(Open3D QUIET)
 set(tsdf ${CMAKE_CURRENT_SOURCE_DIR}/../tsdf)
 set(oct ${CMAKE_CURRENT_SOURCE_DIR}/../octomap)
-set(sources mapping_bench.cpp ../common/seven_scenes.cpp ${tsdf}/tsdf_map.cpp ${tsdf}/tsdf_volume.cpp ${tsdf}/tsdf_render.cpp
+set(sources mapping_bench.cpp ../common/seven_scenes.cpp ${tsdf}/tsdf_map.cpp ${tsdf}/tsdf_volume.cpp ${tsdf}/tsdf_render.cpp ${tsdf}/tsdf_walk.cpp
   ${tsdf}/tsdf_integrate.cpp)
 if(octomap_FOUND)
   list(APPEND sources ${oct}/octomap_map.cpp)

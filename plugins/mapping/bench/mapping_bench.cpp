@@ -97,6 +97,17 @@ void BM_TsdfRenderDepth640x480(benchmark::State& state) {
 }
 BENCHMARK(BM_TsdfRenderDepth640x480)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
 
+// The same image through the plain per-voxel walk (what render_depth did before its
+// fast walk, and what the tests hold it to bit for bit): the before figure, same run.
+void BM_TsdfRenderDepthPlainWalk640x480(benchmark::State& state) {
+  const TsdfMap& map = fused(0.006, 1);
+  const RgbdFrame& fr = frames()[25];
+  CpuMeter cpu{state, "cpu_ms", 1.0};
+  for (auto _ : state)
+    benchmark::DoNotOptimize(map.volume().render_depth_reference(fr.intrinsics, fr.T_base_camera).data.data());
+}
+BENCHMARK(BM_TsdfRenderDepthPlainWalk640x480)->Unit(benchmark::kMillisecond)->MinTime(1.0)->UseRealTime();
+
 #ifdef BCSE_BENCH_OPEN3D
 namespace o3 = open3d;
 o3::t::geometry::Image o3_depth(const RgbdFrame& f) {

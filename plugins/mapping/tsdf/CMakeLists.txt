@@ -1,5 +1,5 @@
 find_package(TBB REQUIRED)
-bcse_add_plugin(bcse_mapping_tsdf SOURCES tsdf_plugin.cpp tsdf_map.cpp tsdf_volume.cpp tsdf_render.cpp tsdf_integrate.cpp LIBRARIES TBB::tbb)
+bcse_add_plugin(bcse_mapping_tsdf SOURCES tsdf_plugin.cpp tsdf_map.cpp tsdf_volume.cpp tsdf_render.cpp tsdf_walk.cpp tsdf_integrate.cpp LIBRARIES TBB::tbb)
 # The integration kernel is the hot loop: let the vectoriser work on it fully.
 set_source_files_properties(tsdf_integrate.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math")
 

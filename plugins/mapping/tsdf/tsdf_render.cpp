@@ -209,7 +209,27 @@ std::optional<double> TsdfVolume::walk(const Vec3& o, const Vec3& dir, double t_
   }
 }
 
-DepthImage TsdfVolume::render_depth(const CameraIntrinsics& k, const Pose& T) const {
+TsdfVolume::SurfaceBits TsdfVolume::surface_bits() const {
+  constexpr std::uint8_t kSurface = kHasOccupied | kHasNegative;
+  SurfaceBits b;
+  auto pack = [&](const std::vector<std::uint8_t>& in, std::vector<std::uint64_t>& out) {
+    out.assign((in.size() + 63) / 64, 0);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.size(), 256), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t w = r.begin(); w != r.end(); ++w) {
+        std::uint64_t v = 0;
+        const std::size_t n = std::min<std::size_t>(64, in.size() - 64 * w);
+        for (std::size_t q = 0; q < n; ++q) v |= std::uint64_t((in[64 * w + q] & kSurface) != 0) << q;
+        out[w] = v;
+      }
+    });
+  };
+  pack(sub_, b.sub_bits);
+  pack(brick_, b.brick_bits);
+  return b;
+}
+
+template <bool kFast>
+DepthImage TsdfVolume::render(const CameraIntrinsics& k, const Pose& T) const {
   DepthImage out(k.width, k.height, 1, 0.0f);
   const int cells_x = (k.width + kCell - 1) / kCell, cells_y = (k.height + kCell - 1) / kCell;
   const std::vector<RayRange> cells = surface_ranges(k, T, cells_x, cells_y);
@@ -219,6 +239,7 @@ DepthImage TsdfVolume::render_depth(const CameraIntrinsics& k, const Pose& T) co
   // (float rounding of the bounds aside, it starts outside every such block), and
   // ending half a voxel after the farthest corner lets it reach the last voxel.
   const double margin = 0.5 * lat_.voxel;
+  const SurfaceBits bits = kFast ? surface_bits() : SurfaceBits{};
   tbb::parallel_for(tbb::blocked_range<int>(0, cells_y), [&](const tbb::blocked_range<int>& r) {
     for (int cy = r.begin(); cy != r.end(); ++cy)
       for (int cx = 0; cx < cells_x; ++cx) {
@@ -232,12 +253,17 @@ DepthImage TsdfVolume::render_depth(const CameraIntrinsics& k, const Pose& T) co
             const double t0 = std::max(0.0, double(rr.t_min) - margin);
             const double t1 = std::min(k.max_depth / dc.z(), double(rr.t_max) + margin);
             if (!(t0 < t1)) continue;
-            const auto t = walk(o, R * dc, t0, t1);
+            const auto t = kFast ? walk_fast(o, R * dc, t0, t1, bits) : walk(o, R * dc, t0, t1);
             if (t) out.at(u, v) = static_cast<float>(*t * dc.z());
           }
       }
   });
   return out;
+}
+
+DepthImage TsdfVolume::render_depth(const CameraIntrinsics& k, const Pose& T) const { return render<true>(k, T); }
+DepthImage TsdfVolume::render_depth_reference(const CameraIntrinsics& k, const Pose& T) const {
+  return render<false>(k, T);
 }
 
 }  // namespace bcse::mapping

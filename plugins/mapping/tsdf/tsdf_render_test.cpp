@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <optional>
 
 using namespace bcse;
@@ -187,5 +188,39 @@ TEST(TsdfRender, SkippingToTheSurfaceBricksChangesNoPixel) {
       }
     EXPECT_GT(hits, 1000);
     EXPECT_LE(ties, 2) << "pose " << T.translation().transpose();
+  }
+}
+
+// render_depth's fast walk against the plain per-voxel walk from the same start,
+// bit for bit: views from outside and inside the volume, grazing the floor, and
+// axis-aligned ones whose centre rays have zero direction components (a principal
+// point on a pixel centre, camera axes along the lattice's).
+TEST(TsdfRender, FastWalkIsBitIdenticalToThePlainWalk) {
+  const TsdfMap& map = scene();
+  CameraIntrinsics k = intrinsics();
+  std::vector<Pose> poses = {view(0, 0), view(25, 70, 0.5), view(60, 200, 0.3), view(85, 30, 0.4), view(40, 135, 0.12),
+                             look_at(Vec3(0.2, 0.1, 0.2)), look_at(Vec3(0.6, 0.6, 0.5))};
+  Pose down = Pose::Identity();  // looking straight down (camera z = -base z)
+  down.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+  down.translation() = Vec3(0.2, 0.2, 0.5);
+  poses.push_back(down);
+  Pose side = Pose::Identity();  // looking along +x, level with the ball's centre
+  side.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  side.translation() = Vec3(-0.1, 0.2, 0.15);
+  poses.push_back(side);
+  for (const bool on_pixel : {false, true}) {
+    if (on_pixel) k.cx = 60, k.cy = 50;
+    for (std::size_t p = 0; p < poses.size(); ++p) {
+      const DepthImage fast = map.render_depth(k, poses[p]);
+      const DepthImage ref = map.volume().render_depth_reference(k, poses[p]);
+      ASSERT_EQ(fast.data.size(), ref.data.size());
+      int hits = 0, differ = 0;
+      for (std::size_t i = 0; i < ref.data.size(); ++i) {
+        hits += ref.data[i] > 0;
+        differ += std::memcmp(&fast.data[i], &ref.data[i], sizeof(float)) != 0;
+      }
+      EXPECT_GT(hits, 500) << "pose " << p;
+      EXPECT_EQ(differ, 0) << "pose " << p << (on_pixel ? " (principal point on a pixel)" : "");
+    }
   }
 }

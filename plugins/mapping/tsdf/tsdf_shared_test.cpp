@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 
 using namespace bcse;
@@ -78,5 +79,33 @@ TEST(TsdfShared, RayCastDepthMatchesTheSensorWithinOneCentimetre) {
     const double median = err[err.size() / 2];
     std::printf("frame %zu: %zu of %zu valid pixels hit, median error %.2f mm\n", idx, err.size(), valid, 1e3 * median);
     EXPECT_LT(median, 0.01) << "frame " << idx;
+  }
+}
+
+// The fast walk of render_depth against the plain per-voxel walk, pixel by pixel and
+// bit for bit, on the real map: from frames' own poses, a pose moved back out of the
+// volume, and one turned away from the camera path.
+TEST(TsdfShared, FastRenderIsBitIdenticalToThePlainWalkOnTheRealMap) {
+  BCSE_REQUIRE_SHARED(kData);
+  const auto& f = fused();
+  std::vector<Pose> poses = {f.frames[0].T_base_camera, f.frames[25].T_base_camera, f.frames[49].T_base_camera};
+  Pose back = f.frames[25].T_base_camera;
+  back.translation() = back * Vec3(0.1, -0.05, -0.6);
+  poses.push_back(back);
+  Pose turned = f.frames[10].T_base_camera;
+  turned.linear() = turned.linear() * Eigen::AngleAxisd(0.5, Vec3(0.3, 1, 0.2).normalized()).toRotationMatrix();
+  poses.push_back(turned);
+  const CameraIntrinsics& k = f.frames[0].intrinsics;
+  for (std::size_t p = 0; p < poses.size(); ++p) {
+    const DepthImage fast = f.map->render_depth(k, poses[p]);
+    const DepthImage ref = f.map->volume().render_depth_reference(k, poses[p]);
+    ASSERT_EQ(fast.data.size(), ref.data.size());
+    std::size_t hit = 0, differ = 0;
+    for (std::size_t i = 0; i < ref.data.size(); ++i) {
+      hit += ref.data[i] > 0;
+      differ += std::memcmp(&fast.data[i], &ref.data[i], sizeof(float)) != 0;
+    }
+    EXPECT_GT(hit, 5000u) << "pose " << p;
+    EXPECT_EQ(differ, 0u) << "pose " << p << ": " << differ << " of " << hit << " pixels differ";
   }
 }

@@ -46,6 +46,9 @@ class TsdfVolume {
   /// occupied cell (seen from unknown or negative space); nullopt when nothing is hit.
   std::optional<double> surface_distance(const Vec3& origin, const Vec3& direction, double max_range) const;
   DepthImage render_depth(const CameraIntrinsics& k, const Pose& T_base_camera) const;
+  /// render_depth with the plain walk of surface_distance for every ray (from the
+  /// same start and end per pixel): the reference the fast walk must match byte for byte.
+  DepthImage render_depth_reference(const CameraIntrinsics& k, const Pose& T_base_camera) const;
   /// Zero crossings between axis neighbours both weighing at least `min_weight`,
   /// normals from the sdf gradient.
   SurfaceCloud surface(double min_weight) const;
@@ -65,6 +68,20 @@ class TsdfVolume {
   /// holds a surface, a block at a time elsewhere. Started outside every block holding
   /// a surface, it returns what a walk from the camera would.
   std::optional<double> walk(const Vec3& o, const Vec3& dir, double t_begin, double t_end) const;
+  /// One bit per block and per brick: whether it holds a surface (occupied or negative
+  /// voxels). 1/8 of the byte summaries: small enough to stay in cache while rays run.
+  struct SurfaceBits {
+    std::vector<std::uint64_t> sub_bits, brick_bits;
+    bool sub(std::size_t i) const { return (sub_bits[i >> 6] >> (i & 63)) & 1; }
+    bool brick(std::size_t i) const { return (brick_bits[i >> 6] >> (i & 63)) & 1; }
+  };
+  SurfaceBits surface_bits() const;
+  /// walk() with the same result bit for bit (tsdf_walk.cpp says how): whole 8^3 bricks
+  /// without a surface in one jump, surface flags from `bits`, the sdf read only where it decides.
+  std::optional<double> walk_fast(const Vec3& o, const Vec3& dir, double t_begin, double t_end,
+                                  const SurfaceBits& bits) const;
+  template <bool kFast>
+  DepthImage render(const CameraIntrinsics& k, const Pose& T_base_camera) const;
   /// Trilinear sdf at p where all 8 neighbours are observed, else sdf_at(p), else `fallback`.
   double field(const Vec3& p, double fallback) const;
   /// Brick and block summaries of every brick the last frame did not skip, from seg_codes_.
