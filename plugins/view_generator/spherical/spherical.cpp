@@ -44,20 +44,21 @@ std::vector<Vec3> belief_regions(const Belief& b, double block, int count) {
   }
   if (!(all.m > 0)) return {};
   const Vec3 centroid = all.s / all.m;
-  // Each block scored by the mass of its 3x3x3 neighbourhood, and placed at its own
-  // mass centroid: a peaked belief keeps its peak's block first, and a flat one (no
-  // event prior, or a long update history) prefers the middle of large unresolved
-  // volumes to the rims of small ones. Near-equal scores (2% bins of the best) go to
-  // the block nearest the belief's centroid: a flat belief's ties were otherwise
-  // broken by block order, i.e. towards the corner nearest the origin.
+  // Blocks ranked by their mass, at their mass centroid. Near-equal masses (2% bins
+  // of the heaviest) are common: a flat belief (no event prior, or a long update
+  // history) weighs every full block the same, and block order then put the first
+  // region in the corner nearest the origin, on the rim of the unresolved volume.
+  // They go to the heavier 3x3x3 neighbourhood (the middle of large unresolved
+  // volumes, not the rims of small ones), then to the block nearest the belief's
+  // centroid. A peaked belief keeps its heaviest block first.
   struct Region {
     Vec3 c;
-    double n;
-    int bin = 0;
+    double m, n;
+    int bin = 0, nbin = 0;
     double d = 0;
   };
   std::vector<Region> ranked;
-  double best = 0;
+  double best = 0, best_n = 0;
   for (const auto& [k, a] : blocks) {
     if (!(a.m > 0)) continue;
     double n = 0;
@@ -66,12 +67,19 @@ std::vector<Vec3> belief_regions(const Belief& b, double block, int count) {
         for (int dz = -1; dz <= 1; ++dz)
           if (const auto it = blocks.find(Key{k[0] + dx, k[1] + dy, k[2] + dz}); it != blocks.end()) n += it->second.m;
     const Vec3 c = a.s / a.m;
-    ranked.push_back({c, n, 0, (c - centroid).norm()});
-    best = std::max(best, n);
+    ranked.push_back({c, a.m, n, 0, 0, (c - centroid).norm()});
+    best = std::max(best, a.m);
+    best_n = std::max(best_n, n);
   }
-  for (Region& r : ranked) r.bin = int(std::floor(50.0 * (1.0 - r.n / best)));
-  std::stable_sort(ranked.begin(), ranked.end(),
-                   [](const Region& x, const Region& y) { return x.bin != y.bin ? x.bin < y.bin : x.d < y.d; });
+  for (Region& r : ranked) {
+    r.bin = int(std::floor(50.0 * (1.0 - r.m / best)));
+    r.nbin = int(std::floor(50.0 * (1.0 - r.n / best_n)));
+  }
+  std::stable_sort(ranked.begin(), ranked.end(), [](const Region& x, const Region& y) {
+    if (x.bin != y.bin) return x.bin < y.bin;
+    if (x.nbin != y.nbin) return x.nbin < y.nbin;
+    return x.d < y.d;
+  });
   std::vector<Vec3> out;
   for (const Region& r : ranked) {
     if (int(out.size()) >= count) break;

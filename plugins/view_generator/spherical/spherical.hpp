@@ -17,9 +17,10 @@ Pose look_at(const Vec3& eye, const Vec3& target);
 /// Eye on a sphere: elevation above the horizontal plane, azimuth about +z (radians).
 Vec3 on_sphere(const Vec3& centre, double radius, double elevation, double azimuth);
 
-/// Mass centroids of blocks of the belief (blocks of `block` metres), ranked by the
-/// mass of their 3x3x3 neighbourhood (within 2% of each other: the nearer to the
-/// belief's centroid first), at most `count`, at least `block` apart.
+/// Mass centroids of the heaviest blocks of the belief (blocks of `block` metres),
+/// heaviest first (masses within 2% of the heaviest's: the heavier 3x3x3
+/// neighbourhood first, then the nearer to the belief's centroid), at most
+/// `count`, at least `block` apart.
 std::vector<Vec3> belief_regions(const Belief& b, double block, int count);
 
 struct Feasibility {
