@@ -47,21 +47,13 @@ TEST(Antipodal, LiftsACylinder) { lifts_in_nine_of_ten("single_cylinder.yaml"); 
 TEST(Antipodal, LiftsABox) { lifts_in_nine_of_ten("single_box.yaml"); }
 TEST(Antipodal, LiftsASphere) { lifts_in_nine_of_ten("single_sphere.yaml"); }
 
-// KNOWN FAILURES (issue 11, open), measured with this build (seeds 1-10):
-// - the mug by its handle lifts in 7 (3 more lift it by its body): the grasps
-//   close across the handle and the body's wall beside it (a pair marched through
-//   the unobserved gap between them, or a rim pinch at the handle's root), and
-//   that wall lies within r = 3 cm of p* on the handle, so it counts as target
-//   surface; counting only the surface each finger meets first made it 2 of 10.
-// - the pear in 6 (0 before its underside was joined to it: its lower half, a
-//   component of its own, stood "between the fingers" of every extent grasp);
-//   3 abstain (of ~660 seeds per call only 0-1 give an antipodal pair, 320-370
-//   axes reach a far side never observed, and 6-10 extent grasps still meet
-//   another component), 1 slips from a 49 mm opening.
-// Run with --gtest_also_run_disabled_tests; BCSE_GRASP_TEST_OUT=<dir> writes the
-// grasps_<n>.png pictures of the last trial there.
-TEST(Antipodal, DISABLED_LiftsAMugByItsHandle) { lifts_in_nine_of_ten("single_mug.yaml"); }
-TEST(Antipodal, DISABLED_LiftsThePearMesh) { lifts_in_nine_of_ten("single_pear.yaml"); }
+// The mug by its handle: p* lies on the handle's bar, and the body's wall
+// within r = 3 cm of it counts as target surface; candidates are ranked by how
+// near p* the surface each finger meets lies, so the pinch across the bar wins
+// over closings from the bar to the wall (which lift the body).
+// BCSE_GRASP_TEST_OUT=<dir> writes the grasps_<n>.png pictures of the last trial there.
+TEST(Antipodal, LiftsAMugByItsHandle) { lifts_in_nine_of_ten("single_mug.yaml"); }
+TEST(Antipodal, LiftsThePearMesh) { lifts_in_nine_of_ten("single_pear.yaml"); }
 
 TEST(Antipodal, FlowerByItsStemIsLiftedOrAbstainedNeverClosedOnAir) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {

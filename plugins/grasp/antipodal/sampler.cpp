@@ -22,6 +22,8 @@ namespace bcse::grasp {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+// m: a part thinner than this across the closing direction is pinched whatever its faces.
+constexpr double kThinPart = 0.02;
 
 // splitmix64: bit-exact across platforms, unlike std distributions.
 struct Rng {
@@ -330,15 +332,20 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
     }
     // 0: fine; 1: a neighbour between the fingers; 2: too little target under a finger.
     int left = 0, right = 0;
+    Vec3 left_sum = Vec3::Zero(), right_sum = Vec3::Zero();  // contact points, fingers' frame
     const auto associate = [&](double width, double retreat) {
       left = right = 0;
+      left_sum.setZero(), right_sum.setZero();
       bool near_target = false;
       for (std::size_t k = 0; k < local.size(); ++k) {
         const Vec3 l = local[k] + Vec3(0, 0, retreat);
         if (!between(l, width)) continue;
         if (label[which[k]] == Other) return 1;
         near_target = near_target || is_target[which[k]];
-        if (std::abs(l.y()) > 0.5 * span - 0.01) (l.y() < 0 ? left : right)++;
+        if (std::abs(l.y()) > 0.5 * span - 0.01) {
+          (l.y() < 0 ? left : right)++;
+          (l.y() < 0 ? left_sum : right_sum) += l;
+        }
       }
       return !near_target || std::min(left, right) < o.min_support ? 2 : 0;
     };
@@ -378,10 +385,20 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
     const Vec3 z = g.T_base_grasp.linear().col(2);
     cand.support = std::min(left, right);
     cand.approach = std::clamp(-z.z(), 0.0, 1.0);
-    const Vec3 mid = g.T_base_grasp.translation();
-    cand.proximity = std::max(0.0, 1.0 - (mid - p_star).norm() / (o.target_radius + 0.03));
-    g.score = weight * (0.35 * std::min(1.0, cand.support / 40.0) + 0.2 * cand.clearance + 0.2 * cand.approach +
-                        0.25 * cand.proximity);
+    // Closeness to p* of what the fingers meet: the farther finger's contact
+    // centroid (a pinch across a mug's handle at p* meets it within ~1 cm; a
+    // closing from the handle across to the body's wall, whose middle may be
+    // nearer p*, meets the wall 2.5-4 cm away and lifts the body).
+    const double back = (g.T_base_grasp.translation() - asked.T_base_grasp.translation()).norm();
+    const auto reach = [&](const Vec3& sum, int n) {
+      return (centre + g.T_base_grasp.linear() * (sum / n - Vec3(0, 0, back)) - p_star).norm();
+    };
+    cand.contact_reach = std::max(reach(left_sum, left), reach(right_sum, right));
+    cand.proximity = std::exp(-std::pow(cand.contact_reach / o.target_radius, 2));
+    // The kind's weight (extent grasps below pairs) applies to the grasp's own
+    // quality, not to where it holds the target.
+    g.score = weight * (0.25 * std::min(1.0, cand.support / 40.0) + 0.125 * cand.clearance + 0.125 * cand.approach) +
+              0.5 * cand.proximity;
     cand.grasp = g;
     pool.push_back(cand);
   };
@@ -528,7 +545,11 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
         // The faces the fingers meet must face them (inside the friction cone), as for
         // a pair: a box closed across its diagonal meets two edges and squirts out.
         // A side whose face was never observed (only the top's rim) is taken as
-        // the rim shows it.
+        // the rim shows it. A part thinner than `kThinPart` across (a handle's
+        // bar, a stem) is exempt: its faces curve within the finger's pad (a
+        // round bar's far side shows only slopes past its silhouette, its
+        // normals outside the cone), and the fingers' clearance below proves
+        // the space beside it free, unknown space blocking them.
         int lo_in = 0, lo_all = 0, hi_in = 0, hi_all = 0;
         const double cos_cone = std::cos(cone);
         for (const std::size_t ju : strip) {
@@ -540,7 +561,7 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
           if (d.dot(y) < lo + 0.005) ++lo_all, lo_in += -n.dot(y) >= cos_cone;
           if (d.dot(y) > hi - 0.005) ++hi_all, hi_in += n.dot(y) >= cos_cone;
         }
-        if ((lo_all > 0 && lo_in < 0.6 * lo_all) || (hi_all > 0 && hi_in < 0.6 * hi_all)) {
+        if (hi - lo >= kThinPart && ((lo_all > 0 && lo_in < 0.6 * lo_all) || (hi_all > 0 && hi_in < 0.6 * hi_all))) {
           ++out.rejected_faces;
           continue;
         }

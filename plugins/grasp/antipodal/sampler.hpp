@@ -55,7 +55,8 @@ struct Candidate {
   double support = 0;    ///< points under the weaker finger
   double clearance = 0;  ///< [0, 1]
   double approach = 0;   ///< [0, 1], 1 from straight above
-  double proximity = 0;  ///< [0, 1], 1 at p*
+  double proximity = 0;  ///< [0, 1], 1 where the fingers meet the surface at p*
+  double contact_reach = 0;  ///< m: the farther finger's contact centroid from p*
   int view = 0;          ///< virtual view that seeded it
 };
 
