@@ -2,6 +2,7 @@
 # and physical grasp simulation. Heavy dependencies stay private (pimpl).
 find_package(Bullet REQUIRED)
 find_package(assimp REQUIRED)
+find_package(TBB REQUIRED)
 pkg_check_modules(BCSE_URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(BCSE_KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 
@@ -25,7 +26,7 @@ target_include_directories(bcse_robot PUBLIC
 target_include_directories(bcse_robot SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(bcse_robot
   PUBLIC bcse_sdk
-  PRIVATE bcse_core PkgConfig::BCSE_URDFDOM PkgConfig::BCSE_KDL ${BULLET_LIBRARIES} assimp::assimp)
+  PRIVATE bcse_core PkgConfig::BCSE_URDFDOM PkgConfig::BCSE_KDL ${BULLET_LIBRARIES} assimp::assimp TBB::tbb)
 # The project's own arm model: share/bcse/models, found through bcse::data_file (no path compiled in).
 bcse_data(${CMAKE_CURRENT_SOURCE_DIR}/models)
 

@@ -71,6 +71,50 @@ TEST(RobotIk, AcceptanceTestRejectsSolutions) {
   EXPECT_EQ(r.seeds_tried, 1 + o.num_seeds);
 }
 
+// give_up is asked only about a rejected solution, and a yes ends the search
+// there: the first seed reaches the pose, is rejected, and no other seed runs.
+TEST(RobotIk, GiveUpEndsTheSearchAtTheFirstHopelessRejection) {
+  auto m = RobotModel::load(default_robot_urdf());
+  const JointVector q{0.3, -0.5, 1.2, -0.4, 0.2, 0.1};
+  IkOptions o;
+  int asked = 0;
+  o.accept = [](const JointVector&) { return false; };
+  o.give_up = [&](const JointVector&) { return ++asked > 0; };
+  const IkResult r = m->ik_camera(m->fk_camera(q), q, o);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.seeds_tried, 1);
+  EXPECT_EQ(asked, 1);
+  EXPECT_NE(r.reason.find("1 of 1 seeds reached the pose"), std::string::npos) << r.reason;
+  // Accepted solutions never ask it.
+  o.accept = nullptr;
+  asked = 0;
+  EXPECT_TRUE(m->ik_camera(m->fk_camera(q), q, o).ok);
+  EXPECT_EQ(asked, 0);
+}
+
+// The seeds after the caller's run two at a time on the pool's threads; the
+// answer is the one a single thread gives: the same bits on every call, for
+// poses that need many seeds (an unreachable one tries all of them).
+TEST(RobotIk, ManySeedSolvesGiveTheSameBitsOnEveryCall) {
+  auto m = RobotModel::load(default_robot_urdf());
+  const auto views = fixtures::sample_table_views(*m, 24, 11);
+  const JointVector far_start{2.5, 1.0, -1.5, 2.0, -1.5, 2.5};  // rarely converges: later seeds decide
+  IkOptions o;
+  o.solutions_to_compare = 3;
+  std::vector<IkResult> first;
+  for (const auto& v : views) first.push_back(m->ik_camera(v.T_base_camera, far_start, o));
+  int needed_seeds = 0;
+  for (int round = 0; round < 3; ++round)
+    for (std::size_t i = 0; i < views.size(); ++i) {
+      const IkResult r = m->ik_camera(views[i].T_base_camera, far_start, o);
+      EXPECT_EQ(r.ok, first[i].ok);
+      EXPECT_EQ(r.q, first[i].q) << "view " << i << ", round " << round;
+      EXPECT_EQ(r.seeds_tried, first[i].seeds_tried);
+      needed_seeds += r.seeds_tried > 2;
+    }
+  EXPECT_GT(needed_seeds, 0) << "no pose needed the parallel seeds";
+}
+
 // The old scenes' camera (0.12 m in front of the base, 0.52 m up) is out of reach: the shared
 // check says so, and the search proposes the nearest reachable camera looking at the same point.
 TEST(RobotObservationPose, UnreachablePoseIsReportedAndTheSearchFindsAReachableOne) {

@@ -92,6 +92,14 @@ void SimRobotDriver::configure(const Params& p, Context& ctx) {
   model_ = robot::RobotModel::load(urdf);
   if (model_->camera_link().empty()) throw std::runtime_error("URDF '" + urdf + "' has no camera_color_optical_frame");
   gripper_ = robot::GripperSpec::from_model(*model_);
+  rigid_with_camera_.clear();
+  for (const auto& link : model_->link_names()) {
+    try {
+      (void)model_->T_flange(link);  // throws when the link moves relative to the flange
+      rigid_with_camera_.insert(link);
+    } catch (const std::exception&) {
+    }
+  }
   home_ = p.get_list("home");
   // `home` is declared (and checked at validate) with 6 values, the shipped arm's joints.
   if (model_->dof() != home_.size())
@@ -367,6 +375,17 @@ std::optional<JointVector> SimRobotDriver::reach_camera(const Pose& T_base_camer
   robot::IkOptions goal = motion_.ik;
   goal.solutions_to_compare = 1;
   goal.accept = [&](const JointVector& q) { return checker_->check_configuration(q).ok; };
+  // A link rigid with the camera (wrist, gripper, camera) is where the pose puts
+  // it in every solution, give or take the IK tolerances (none of these links
+  // lies 1 m from the camera): when it comes closer to the scene than the padding
+  // by more than they could move it, no other seed can pass, and the search ends
+  // with the answer it would have reached after every seed.
+  const double slack = goal.position_tolerance + 1.0 * goal.orientation_tolerance + 1e-3;
+  goal.give_up = [&](const JointVector& q) {
+    for (const auto& c : checker_->contacts(q))
+      if (!c.self && c.distance < checker_options_.padding - slack && rigid_with_camera_.count(c.link)) return true;
+    return false;
+  };
   if (!model_->ik_camera(T_base_camera, arm_->joints(), goal).ok) return std::nullopt;
   const auto r = arm_->plan_link_to(model_->camera_link(), T_base_camera);
   if (!r.ok) return std::nullopt;

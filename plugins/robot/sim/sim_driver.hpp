@@ -16,6 +16,7 @@
 
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace bcse::robot_sim {
@@ -110,6 +111,7 @@ class SimRobotDriver final : public RobotDriver {
   robot::CollisionCheckerOptions checker_options_;
   robot::GraspSimOptions grasp_options_;
   robot::GripperSpec gripper_;
+  std::set<std::string> rigid_with_camera_;  ///< links that move with the camera (reach_camera's early end)
   JointVector home_;
   double history_speed_ = 1.0;
   bool render_noise_ = true;

@@ -39,6 +39,11 @@ struct IkOptions {
   /// Extra acceptance test, e.g. collision-free; a rejected solution makes the
   /// solver try the next seed.
   std::function<bool(const JointVector&)> accept;
+  /// Asked about a solution `accept` rejected: true ends the search there, when
+  /// the caller knows that no other solution can pass (a link rigid with the
+  /// target frame collides deeper than the tolerances could move it). The
+  /// answer is the same as without it: no solution.
+  std::function<bool(const JointVector&)> give_up;
 };
 
 struct IkResult {
