@@ -7,3 +7,6 @@ if(TARGET bcse_core)
   add_executable(bench_inputs bench_inputs.cpp)
   target_link_libraries(bench_inputs PRIVATE bcse_world bcse_core benchmark::benchmark)
 endif()
+# Byte-identity check of a scene's history video (before/after a speed change).
+add_executable(history_digest history_digest.cpp)
+target_link_libraries(history_digest PRIVATE bcse_world)

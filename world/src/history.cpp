@@ -74,7 +74,7 @@ History World::play_history(const HistoryOptions& opt) {
     f->color = std::move(r.color);
     f->depth = std::move(r.depth);
     f->intrinsics = scene_.intrinsics;
-    f->T_base_camera = scene_.T_base_camera;
+    f->T_base_camera = opt.frame_camera ? *opt.frame_camera : scene_.T_base_camera;
     FrameTruth t;
     t.stamp = f->stamp;
     t.poses = poses();

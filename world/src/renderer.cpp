@@ -403,11 +403,9 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
   std::size_t traced = 0;
   for (auto t : tiles) traced += t == 2;
   im.traced_fraction = tiles.empty() ? 1.0 : static_cast<double>(traced) / static_cast<double>(tiles.size());
-  RenderResult out;
-  out.color = std::move(pc.rgb);
-  out.depth = std::move(pc.depth);
-  out.instance = std::move(pc.instance);
-  out.part = std::move(pc.part);
+  // The tiles are traced into the cache's own buffers, kept from render to render (no fresh
+  // allocation, no copy back); the result gets one copy of each, the depth written by the sensor
+  // model straight from the cached ideal depth.
   IdealSurface& surf = pc.surf;
 
   tbb::parallel_for(tbb::blocked_range<int>(0, TY), [&](const tbb::blocked_range<int>& rows) {
@@ -452,7 +450,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
             const int x = tx * 4 + (k & 3), y = ty * 4 + (k >> 2);
             const PixelCache::Shade& sd = pc.shade[static_cast<std::size_t>(y) * W + x];
             const float light = sh.tfar[k] < 0 ? sd.dark : sd.lit;
-            std::uint8_t* px = &out.color.at(x, y, 0);
+            std::uint8_t* px = &pc.rgb.at(x, y, 0);
             for (int c = 0; c < 3; ++c) px[c] = static_cast<std::uint8_t>(std::clamp(255.f * sd.albedo[c] * light, 0.f, 255.f));
           }
           continue;
@@ -529,12 +527,12 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
         for (int k = 0; k < 16; ++k) {
           if (!valid[k]) continue;
           const int x = tx * 4 + (k & 3), y = ty * 4 + (k >> 2);
-          std::uint8_t* px = &out.color.at(x, y, 0);
+          std::uint8_t* px = &pc.rgb.at(x, y, 0);
           if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
             // Nothing hit: the cached pixel may have held a body.
-            out.instance.at(x, y) = 0;
-            out.part.at(x, y) = 0;
-            out.depth.at(x, y) = 0.f;
+            pc.instance.at(x, y) = 0;
+            pc.part.at(x, y) = 0;
+            pc.depth.at(x, y) = 0.f;
             if (!pc.cast.empty()) pc.cast[static_cast<std::size_t>(y) * W + x] = 0;
             if (!surf.albedo.empty()) {
               const std::size_t i = static_cast<std::size_t>(y) * W + x;
@@ -590,10 +588,10 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
               for (int c = 0; c < 3; ++c) sd.albedo[c] = a[c];
             }
           }
-          out.instance.at(x, y) = b.instance_id;
-          out.part.at(x, y) = g.part_id;
+          pc.instance.at(x, y) = b.instance_id;
+          pc.part.at(x, y) = g.part_id;
           // Every hit keeps its depth here; range limits and sensor effects come after the pass.
-          out.depth.at(x, y) = rh.ray.tfar[k];
+          pc.depth.at(x, y) = rh.ray.tfar[k];
           if (!surf.albedo.empty()) {
             const std::size_t i = static_cast<std::size_t>(y) * W + x;
             surf.cos_view[i] = std::abs(n.dot(d) / d.norm());
@@ -603,15 +601,15 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
       }
     }
   });
-  // The traced pixels are the cache for the next render; the sensor model works on copies.
-  pc.rgb = out.color;
-  pc.depth = out.depth;
-  pc.instance = out.instance;
-  pc.part = out.part;
+  RenderResult out;
+  out.color = pc.rgb;
+  out.instance = pc.instance;
+  out.part = pc.part;
   if (sensor) {
-    apply_sensor_model(o.sensor, {o.depth_noise, o.depth_holes, o.seed, o.frame_index}, K, surf, out.depth,
+    apply_sensor_model(o.sensor, {o.depth_noise, o.depth_holes, o.seed, o.frame_index}, K, surf, pc.depth, out.depth,
                        o.color ? &out.color : nullptr);
   } else {
+    out.depth = pc.depth;
     for (float& z : out.depth.data)
       if (z < K.min_depth || z > K.max_depth) z = 0.f;
   }

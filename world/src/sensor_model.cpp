@@ -5,6 +5,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <emmintrin.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -144,9 +146,11 @@ inline double round_positive(double q) {
 }  // namespace
 
 void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const CameraIntrinsics& K,
-                        const IdealSurface& surf, DepthImage& depth, ColorImage* color) {
-  const int W = depth.width, H = depth.height;
-  const std::vector<float> ideal = depth.data;
+                        const IdealSurface& surf, const DepthImage& ideal_depth, DepthImage& depth, ColorImage* color) {
+  const int W = ideal_depth.width, H = ideal_depth.height;
+  const std::vector<float>& ideal = ideal_depth.data;
+  depth.width = W, depth.height = H, depth.channels = 1;
+  depth.data.resize(ideal.size());
   const double fB = (m.focal_px > 0 ? m.focal_px : K.fx) * m.baseline;
   const auto& gauss = gaussian_table();
   const std::uint64_t seed = sw.seed, frame = sw.frame_index;
@@ -159,6 +163,9 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
   const bool occlusion = sw.holes && m.occlusion && fB > 0;
   const int grow = static_cast<int>(std::lround(m.occlusion_margin));
   const bool quantise = m.depth_unit > 0;
+  // The SSE2 second pass rounds through int32 (cvttpd2dq): exact while every quotient z / unit of
+  // an in-range depth stays below 2^30, as it does for any real camera (10 m / 1 mm = 10^4).
+  const bool packed = !quantise || K.max_depth / m.depth_unit < 0x1.0p30;
 
   // Row by row; each row in two passes. The first decides every pixel's fate (occlusion band,
   // holes, edges, flying pixels) and leaves the survivors' depth and disparity error in row
@@ -169,6 +176,7 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
     std::vector<std::uint8_t> band(static_cast<std::size_t>(W));
     std::vector<int> keep_x(static_cast<std::size_t>(W));
     std::vector<double> keep_z(static_cast<std::size_t>(W)), keep_e(static_cast<std::size_t>(W));
+    std::vector<double> xr_row(static_cast<std::size_t>(W));
     for (int y = rows.begin(); y != rows.end(); ++y) {
       const float* row_ideal = &ideal[static_cast<std::size_t>(y) * W];
       float* row_out = &depth.data[static_cast<std::size_t>(y) * W];
@@ -176,11 +184,23 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
       // is hidden there when a point to its right lands further left (a nearer surface).
       std::fill(occluded.begin(), occluded.end(), std::uint8_t{0});
       if (occlusion) {
+        // x_r of the whole row first, two divisions per instruction (IEEE-exact, so the same
+        // values as one at a time); the scan from the right then only compares.
+        {
+          const __m128d vfB = _mm_set1_pd(fB), two = _mm_set1_pd(2.0);
+          __m128d vx = _mm_set_pd(1.0, 0.0);
+          int x = 0;
+          for (; x + 2 <= W; x += 2, vx = _mm_add_pd(vx, two)) {
+            const __m128d z = _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(row_ideal + x))));
+            _mm_storeu_pd(&xr_row[static_cast<std::size_t>(x)], _mm_sub_pd(vx, _mm_div_pd(vfB, z)));
+          }
+          for (; x < W; ++x) xr_row[static_cast<std::size_t>(x)] = x - fB / row_ideal[x];
+        }
         double min_xr = std::numeric_limits<double>::infinity();
         for (int x = W - 1; x >= 0; --x) {
           const float z = row_ideal[x];
           if (!(z > 0)) continue;
-          const double xr = x - fB / z;
+          const double xr = xr_row[static_cast<std::size_t>(x)];
           if (min_xr < xr - 0.25) occluded[static_cast<std::size_t>(x)] = 1;
           min_xr = std::min(min_xr, xr);
         }
@@ -195,7 +215,10 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
       for (int x = 0; x < W; ++x) {
         const std::size_t i = static_cast<std::size_t>(y) * W + x;
         double z = row_ideal[x];
-        if (!(z > 0)) continue;
+        if (!(z > 0)) {
+          row_out[x] = row_ideal[x];  // no hit (0) stays as it is
+          continue;
+        }
         bool valid = !occluded[static_cast<std::size_t>(x)];
         // One hash per pixel: its top 16 bits pick the white noise, two 24-bit fields the edge draws.
         const std::uint64_t h = mix(seed ^ kWhite, frame, i);
@@ -239,7 +262,34 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
         keep_e[static_cast<std::size_t>(kept)] = e;
         ++kept;
       }
-      for (int k = 0; k < kept; ++k) {
+      int k = 0;
+      if (packed) {
+        // Two pixels per instruction, the same IEEE operations in the same order as the scalar
+        // loop below (divisions, compares and the rounding of round_positive), so the same bits.
+        const __m128d vfB = _mm_set1_pd(fB), vmin = _mm_set1_pd(K.min_depth), vmax = _mm_set1_pd(K.max_depth);
+        const __m128d unit = _mm_set1_pd(m.depth_unit), zero = _mm_setzero_pd(), half = _mm_set1_pd(0.5), one = _mm_set1_pd(1.0);
+        for (; k + 2 <= kept; k += 2) {
+          const std::size_t s = static_cast<std::size_t>(k);
+          __m128d z = _mm_loadu_pd(&keep_z[s]);
+          if (sw.noise) {
+            const __m128d d = _mm_add_pd(_mm_div_pd(vfB, z), _mm_loadu_pd(&keep_e[s]));
+            z = _mm_and_pd(_mm_cmpgt_pd(d, zero), _mm_div_pd(vfB, d));
+          }
+          z = _mm_andnot_pd(_mm_or_pd(_mm_cmplt_pd(z, vmin), _mm_cmpgt_pd(z, vmax)), z);
+          if (quantise) {
+            const __m128d q = _mm_div_pd(z, unit);
+            const __m128d r = _mm_cvtepi32_pd(_mm_cvttpd_epi32(q));
+            const __m128d rounded = _mm_add_pd(r, _mm_and_pd(_mm_cmpge_pd(_mm_sub_pd(q, r), half), one));
+            const __m128d pos = _mm_cmpgt_pd(z, zero);
+            z = _mm_or_pd(_mm_and_pd(pos, _mm_mul_pd(rounded, unit)), _mm_andnot_pd(pos, z));
+          }
+          alignas(16) float f[4];
+          _mm_store_ps(f, _mm_cvtpd_ps(z));
+          row_out[keep_x[s]] = f[0];
+          row_out[keep_x[s + 1]] = f[1];
+        }
+      }
+      for (; k < kept; ++k) {
         double z = keep_z[static_cast<std::size_t>(k)];
         if (sw.noise) {
           const double d = fB / z + keep_e[static_cast<std::size_t>(k)];
@@ -255,8 +305,34 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
   if (color && sw.noise && m.color_sigma > 0) {
     const float s = static_cast<float>(m.color_sigma);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, color->data.size() / 3, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-      // One hash per pixel gives the three channels' samples.
-      for (std::size_t px = r.begin(); px != r.end(); ++px) {
+      // One hash per pixel gives the three channels' samples. Sixteen pixels (48 bytes) at a time
+      // in SSE2: the samples gathered, then v + s g, the clamp, + 0.5 and the truncation four
+      // channels per instruction (the same float operations as the scalar loop, so the same bytes).
+      std::size_t px = r.begin();
+      const __m128 vs = _mm_set1_ps(s), lo = _mm_setzero_ps(), hi = _mm_set1_ps(255.f), half = _mm_set1_ps(0.5f);
+      const __m128i zero = _mm_setzero_si128();
+      for (; px + 16 <= r.end(); px += 16) {
+        alignas(16) float g[48];
+        for (std::size_t p = 0; p < 16; ++p) {
+          const std::uint64_t h = mix(seed ^ kColor, frame, px + p);
+          for (std::size_t c = 0; c < 3; ++c) g[3 * p + c] = gauss[(h >> (16 * c)) & 0xFFFF];
+        }
+        std::uint8_t* base = &color->data[3 * px];
+        for (int b = 0; b < 3; ++b) {
+          const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(base + 16 * b));
+          const __m128i w[2] = {_mm_unpacklo_epi8(bytes, zero), _mm_unpackhi_epi8(bytes, zero)};
+          __m128i q[4];
+          for (int j = 0; j < 4; ++j) {
+            const __m128i v32 = (j & 1) ? _mm_unpackhi_epi16(w[j >> 1], zero) : _mm_unpacklo_epi16(w[j >> 1], zero);
+            __m128 f = _mm_add_ps(_mm_cvtepi32_ps(v32), _mm_mul_ps(vs, _mm_load_ps(&g[16 * b + 4 * j])));
+            f = _mm_add_ps(_mm_min_ps(_mm_max_ps(f, lo), hi), half);
+            q[j] = _mm_cvttps_epi32(f);
+          }
+          const __m128i out = _mm_packus_epi16(_mm_packs_epi32(q[0], q[1]), _mm_packs_epi32(q[2], q[3]));
+          _mm_storeu_si128(reinterpret_cast<__m128i*>(base + 16 * b), out);
+        }
+      }
+      for (; px != r.end(); ++px) {
         const std::uint64_t h = mix(seed ^ kColor, frame, px);
         for (std::size_t c = 0; c < 3; ++c) {
           std::uint8_t& v = color->data[3 * px + c];

@@ -305,14 +305,8 @@ void SimRobotDriver::reset(const EpisodeSpec& episode, Context&) {
   h.render.seed = episode.seed;
   h.render.depth_noise = render_noise_;
   h.render.depth_holes = render_noise_;
-  auto played = std::make_shared<world::History>(world_->play_history(h));
-  const Pose T_cam = model_->fk_camera(q_obs);
-  for (auto& f : played->video.frames) {  // the camera pose the arm really holds
-    auto frame = std::make_shared<RgbdFrame>(*f);
-    frame->T_base_camera = T_cam;
-    f = std::move(frame);
-  }
-  history_ = played;
+  h.frame_camera = model_->fk_camera(q_obs);  // the camera pose the arm really holds
+  history_ = std::make_shared<world::History>(world_->play_history(h));
   clock_ = history_->video.frames.empty() ? 0.0 : history_->video.frames.back()->stamp;
   ground_truth_ = std::make_unique<SimGroundTruth>(scene_, history_, episode_.query);
   sync_truth_scene();  // objects moved during the history

@@ -61,9 +61,10 @@ struct SensorSwitches {
 };
 
 /// Turns ideal depth (metres along the optical axis, 0 where nothing was hit; every hit, also
-/// outside the range) into sensor depth: holes, noise, flying pixels, quantisation and the
-/// range [K.min_depth, K.max_depth]. Adds colour noise when `color` is not null.
+/// outside the range) into sensor depth, written to `depth` (sized like `ideal`; the two must not
+/// be the same image): holes, noise, flying pixels, quantisation and the range
+/// [K.min_depth, K.max_depth]. Adds colour noise to `color` in place when it is not null.
 void apply_sensor_model(const SensorModel& model, const SensorSwitches& sw, const CameraIntrinsics& K,
-                        const IdealSurface& surface, DepthImage& depth, ColorImage* color);
+                        const IdealSurface& surface, const DepthImage& ideal, DepthImage& depth, ColorImage* color);
 
 }  // namespace bcse::world

@@ -7,6 +7,7 @@
 #include <bcse/world/scene.hpp>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace bcse::world {
@@ -21,6 +22,9 @@ struct HistoryOptions {
   /// for checks of the outcome that do not need the video.
   bool render_video = true;
   RenderOptions render;     ///< seed and frame index are set per frame from `render.seed`
+  /// The camera pose stamped on every frame (the one a robot's arm really holds there, a hair off
+  /// the scene's); empty: the scene's. The frames are always rendered from the scene's pose.
+  std::optional<Pose> frame_camera;
 };
 
 /// Ground truth of one video frame.
