@@ -49,15 +49,38 @@ const std::array<float, 65536>& gaussian_table() {
 }
 
 // Standard normal CDF on [-6, 6] in 4096 steps (the hole field compares against it per pixel).
-float phi(float h) {
+const std::array<float, 4097>& phi_table() {
   static const std::array<float, 4097> t = [] {
     std::array<float, 4097> a{};
     for (std::size_t i = 0; i < a.size(); ++i) a[i] = static_cast<float>(0.5 * std::erfc(-(-6.0 + 12.0 * i / 4096.0) / std::sqrt(2.0)));
     return a;
   }();
+  return t;
+}
+
+float phi(float h) {
+  const auto& t = phi_table();
   const float s = std::clamp((h + 6.f) * (4096.f / 12.f), 0.f, 4095.999f);
   const int i = static_cast<int>(s);
   return t[i] + (s - i) * (t[i + 1] - t[i]);
+}
+
+// phi over n values in place, four per SSE instruction: the same float operations as phi() (the
+// clamp as max/min, equal for the finite values the fields give), so the same values.
+void phi_row(float* v, int n) {
+  const auto& t = phi_table();
+  const __m128 six = _mm_set1_ps(6.f), scale = _mm_set1_ps(4096.f / 12.f), lo = _mm_setzero_ps(), hi = _mm_set1_ps(4095.999f);
+  int x = 0;
+  for (; x + 4 <= n; x += 4) {
+    const __m128 s = _mm_min_ps(_mm_max_ps(_mm_mul_ps(_mm_add_ps(_mm_loadu_ps(v + x), six), scale), lo), hi);
+    const __m128i i = _mm_cvttps_epi32(s);
+    alignas(16) int k[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(k), i);
+    const __m128 t0 = _mm_set_ps(t[k[3]], t[k[2]], t[k[1]], t[k[0]]);
+    const __m128 t1 = _mm_set_ps(t[k[3] + 1], t[k[2] + 1], t[k[1] + 1], t[k[0] + 1]);
+    _mm_storeu_ps(v + x, _mm_add_ps(t0, _mm_mul_ps(_mm_sub_ps(s, _mm_cvtepi32_ps(i)), _mm_sub_ps(t1, t0))));
+  }
+  for (; x < n; ++x) v[x] = phi(v[x]);
 }
 
 double bits24(std::uint64_t h, int shift) { return static_cast<double>((h >> shift) & 0xFFFFFF) * 0x1.0p-24; }
@@ -102,6 +125,31 @@ class Field {
     const float* r1 = r0 + nx_;
     const float v = w00 * r0[0] + w10 * r0[1] + w01 * r1[0] + w11 * r1[1];
     return v / (*norm_)[static_cast<std::size_t>(y) * col_.size() + static_cast<std::size_t>(x)];
+  }
+  // at(x, y) for the whole row y into out, four columns per SSE instruction: the same float
+  // operations in the same order (no FMA at this -march), so the same values.
+  void row(int y, float* out) const {
+    const int W = static_cast<int>(col_.size());
+    const Node& r = row_[static_cast<std::size_t>(y)];
+    const __m128 one = _mm_set1_ps(1.f), sy = _mm_set1_ps(r.w), one_sy = _mm_set1_ps(1 - r.w);
+    const float* r0 = &g_[static_cast<std::size_t>(r.k) * nx_];
+    const float* r1 = r0 + nx_;
+    const float* nrm = &(*norm_)[static_cast<std::size_t>(y) * col_.size()];
+    int x = 0;
+    for (; x + 4 <= W; x += 4) {
+      const Node* c = &col_[static_cast<std::size_t>(x)];
+      const __m128 sx = _mm_set_ps(c[3].w, c[2].w, c[1].w, c[0].w);
+      const __m128 one_sx = _mm_sub_ps(one, sx);
+      const __m128 w00 = _mm_mul_ps(one_sx, one_sy), w10 = _mm_mul_ps(sx, one_sy), w01 = _mm_mul_ps(one_sx, sy), w11 = _mm_mul_ps(sx, sy);
+      const __m128 g00 = _mm_set_ps(r0[c[3].k], r0[c[2].k], r0[c[1].k], r0[c[0].k]);
+      const __m128 g10 = _mm_set_ps(r0[c[3].k + 1], r0[c[2].k + 1], r0[c[1].k + 1], r0[c[0].k + 1]);
+      const __m128 g01 = _mm_set_ps(r1[c[3].k], r1[c[2].k], r1[c[1].k], r1[c[0].k]);
+      const __m128 g11 = _mm_set_ps(r1[c[3].k + 1], r1[c[2].k + 1], r1[c[1].k + 1], r1[c[0].k + 1]);
+      const __m128 v = _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(w00, g00), _mm_mul_ps(w10, g10)), _mm_mul_ps(w01, g01)),
+                                  _mm_mul_ps(w11, g11));
+      _mm_storeu_ps(out + x, _mm_div_ps(v, _mm_loadu_ps(nrm + x)));
+    }
+    for (; x < W; ++x) out[x] = at(x, y);
   }
 
  private:
@@ -177,6 +225,8 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
     std::vector<int> keep_x(static_cast<std::size_t>(W));
     std::vector<double> keep_z(static_cast<std::size_t>(W)), keep_e(static_cast<std::size_t>(W));
     std::vector<double> xr_row(static_cast<std::size_t>(W));
+    // The row's hole probabilities phi(hole field) and correlated noise, computed ahead in SSE.
+    std::vector<float> hole_p(static_cast<std::size_t>(W)), noise_v(static_cast<std::size_t>(W));
     for (int y = rows.begin(); y != rows.end(); ++y) {
       const float* row_ideal = &ideal[static_cast<std::size_t>(y) * W];
       float* row_out = &depth.data[static_cast<std::size_t>(y) * W];
@@ -211,6 +261,11 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
               for (int k = std::max(0, x - grow); k <= std::min(W - 1, x + grow); ++k) occluded[static_cast<std::size_t>(k)] = 1;
         }
       }
+      if (sw.holes) {
+        hole_field.row(y, hole_p.data());
+        phi_row(hole_p.data(), W);
+      }
+      if (sw.noise) noise_field.row(y, noise_v.data());
       int kept = 0;
       for (int x = 0; x < W; ++x) {
         const std::size_t i = static_cast<std::size_t>(y) * W + x;
@@ -244,7 +299,7 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
             else if (c < m.grazing_soft_cos) keep *= (c - m.grazing_cos) / (m.grazing_soft_cos - m.grazing_cos);
             if (c > m.specular_cos) keep *= 1.0 - m.specular_hole;
           }
-          if (keep <= 0 || phi(hole_field.at(x, y)) < 1.0 - keep) valid = false;
+          if (keep <= 0 || hole_p[static_cast<std::size_t>(x)] < 1.0 - keep) valid = false;
           if (valid && edge && bits24(h, 24) < m.edge_invalid) valid = false;
         }
         if (!valid) {
@@ -255,7 +310,7 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
         if (sw.noise) {
           if (edge && partner > 0 && bits24(h, 0) < m.flying)
             z += (0.15 + 0.7 * uniform(seed ^ kFlying, frame, i)) * (partner - z);
-          e = m.sigma_d * (a_white * gauss[h >> 48] + a_corr * noise_field.at(x, y));
+          e = m.sigma_d * (a_white * gauss[h >> 48] + a_corr * noise_v[static_cast<std::size_t>(x)]);
         }
         keep_x[static_cast<std::size_t>(kept)] = x;
         keep_z[static_cast<std::size_t>(kept)] = z;
