@@ -227,6 +227,8 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
     std::vector<double> xr_row(static_cast<std::size_t>(W));
     // The row's hole probabilities phi(hole field) and correlated noise, computed ahead in SSE.
     std::vector<float> hole_p(static_cast<std::size_t>(W)), noise_v(static_cast<std::size_t>(W));
+    std::vector<std::uint64_t> hash_row(static_cast<std::size_t>(W));
+    std::vector<double> err_row(static_cast<std::size_t>(W));
     for (int y = rows.begin(); y != rows.end(); ++y) {
       const float* row_ideal = &ideal[static_cast<std::size_t>(y) * W];
       float* row_out = &depth.data[static_cast<std::size_t>(y) * W];
@@ -266,6 +268,14 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
         phi_row(hole_p.data(), W);
       }
       if (sw.noise) noise_field.row(y, noise_v.data());
+      // The row's hashes and disparity errors ahead of the branchy pass: the random lookups into
+      // the 256 KB normal table overlap here instead of stalling it.
+      for (int x = 0; x < W; ++x) {
+        const std::size_t xs = static_cast<std::size_t>(x);
+        const std::uint64_t h = mix(seed ^ kWhite, frame, static_cast<std::size_t>(y) * W + x);
+        hash_row[xs] = h;
+        if (sw.noise) err_row[xs] = m.sigma_d * (a_white * gauss[h >> 48] + a_corr * noise_v[xs]);
+      }
       int kept = 0;
       for (int x = 0; x < W; ++x) {
         const std::size_t i = static_cast<std::size_t>(y) * W + x;
@@ -276,7 +286,7 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
         }
         bool valid = !occluded[static_cast<std::size_t>(x)];
         // One hash per pixel: its top 16 bits pick the white noise, two 24-bit fields the edge draws.
-        const std::uint64_t h = mix(seed ^ kWhite, frame, i);
+        const std::uint64_t h = hash_row[static_cast<std::size_t>(x)];
         // The neighbour across the largest depth jump (a silhouette against nothing counts too).
         double partner = 0, worst = 0;
         bool edge = false;
@@ -310,7 +320,7 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
         if (sw.noise) {
           if (edge && partner > 0 && bits24(h, 0) < m.flying)
             z += (0.15 + 0.7 * uniform(seed ^ kFlying, frame, i)) * (partner - z);
-          e = m.sigma_d * (a_white * gauss[h >> 48] + a_corr * noise_v[static_cast<std::size_t>(x)]);
+          e = err_row[static_cast<std::size_t>(x)];
         }
         keep_x[static_cast<std::size_t>(kept)] = x;
         keep_z[static_cast<std::size_t>(kept)] = z;
