@@ -21,6 +21,7 @@ struct PartGeom {
   std::vector<Eigen::Vector3i> t;
   std::vector<Eigen::Vector3f> n;  // unit face normals, local frame
   Material material;
+  detail::Albedo albedo{Material{}};  // of `material`
   std::uint16_t part_id = 0;
 };
 
@@ -103,6 +104,7 @@ struct Renderer::Impl {
         g.n.push_back(len > 0 ? Eigen::Vector3f(n / len) : Eigen::Vector3f::UnitZ());
       }
       g.material = parts[i].material;
+      g.albedo = detail::Albedo(g.material);
       g.part_id = part_ids[i];
       RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
       auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
@@ -407,6 +409,10 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
   // allocation, no copy back); the result gets one copy of each, the depth written by the sensor
   // model straight from the cached ideal depth.
   IdealSurface& surf = pc.surf;
+  // The rays' camera-frame x and y per column and per row (the same divisions, once per render).
+  std::vector<float> ray_x(static_cast<std::size_t>(4 * TX)), ray_y(static_cast<std::size_t>(4 * TY));
+  for (int x = 0; x < 4 * TX; ++x) ray_x[static_cast<std::size_t>(x)] = static_cast<float>((x - K.cx) / K.fx);
+  for (int y = 0; y < 4 * TY; ++y) ray_y[static_cast<std::size_t>(y)] = static_cast<float>((y - K.cy) / K.fy);
 
   tbb::parallel_for(tbb::blocked_range<int>(0, TY), [&](const tbb::blocked_range<int>& rows) {
     for (int ty = rows.begin(); ty != rows.end(); ++ty) {
@@ -461,8 +467,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
           const int x = tx * 4 + (k & 3), y = ty * 4 + (k >> 2);
           valid[k] = (x < W && y < H) ? -1 : 0;
           // Camera-frame direction with z = 1, so the hit distance t is the depth along the optical axis.
-          const Eigen::Vector3f d = Rc * Eigen::Vector3f(static_cast<float>((x - K.cx) / K.fx),
-                                                         static_cast<float>((y - K.cy) / K.fy), 1.f);
+          const Eigen::Vector3f d = Rc * Eigen::Vector3f(ray_x[static_cast<std::size_t>(x)], ray_y[static_cast<std::size_t>(y)], 1.f);
           rh.ray.org_x[k] = org.x();
           rh.ray.org_y[k] = org.y();
           rh.ray.org_z[k] = org.z();
@@ -575,7 +580,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
           }
           const float light = svalid[k] && sh.tfar[k] < 0 ? dark : lit;  // occluded: tfar set to -inf
           const bool need_albedo = o.color || !surf.albedo.empty();
-          const Eigen::Vector3f a = need_albedo ? detail::albedo(g.material, pl) : Eigen::Vector3f::Zero();
+          const Eigen::Vector3f a = need_albedo ? g.albedo.at(pl) : Eigen::Vector3f::Zero();
           if (o.color)
             for (int c = 0; c < 3; ++c) px[c] = static_cast<std::uint8_t>(std::clamp(255.f * a[c] * light, 0.f, 255.f));
           if (!pc.cast.empty()) {

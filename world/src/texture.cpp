@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include <xmmintrin.h>
+
 namespace bcse::world::detail {
 
 namespace {
@@ -55,13 +57,22 @@ float fract(float x) { return x - ffloor(x); }
 
 }  // namespace
 
-Eigen::Vector3f albedo(const Material& m, const Eigen::Vector3f& p) {
-  const Eigen::Vector3f a(m.color[0] / 255.f, m.color[1] / 255.f, m.color[2] / 255.f);
-  const Eigen::Vector3f b(m.color2[0] / 255.f, m.color2[1] / 255.f, m.color2[2] / 255.f);
-  const float s = static_cast<float>(m.scale > 1e-6 ? m.scale : 0.02);
-  const Eigen::Vector3f q = p / s;
+Albedo::Albedo(const Material& m)
+    : a(m.color[0] / 255.f, m.color[1] / 255.f, m.color[2] / 255.f),
+      b(m.color2[0] / 255.f, m.color2[1] / 255.f, m.color2[2] / 255.f),
+      scale(static_cast<float>(m.scale > 1e-6 ? m.scale : 0.02)),
+      texture(m.texture) {}
+
+Eigen::Vector3f albedo(const Material& m, const Eigen::Vector3f& p) { return Albedo(m).at(p); }
+
+Eigen::Vector3f Albedo::at(const Eigen::Vector3f& p) const {
+  if (texture == TextureKind::Solid) return a;
+  // p / scale, the three divisions in one SSE instruction (IEEE-exact: the same values).
+  alignas(16) float qv[4];
+  _mm_store_ps(qv, _mm_div_ps(_mm_set_ps(0.f, p.z(), p.y(), p.x()), _mm_set1_ps(scale)));
+  const Eigen::Vector3f q(qv[0], qv[1], qv[2]);
   float w = 0;
-  switch (m.texture) {
+  switch (texture) {
     case TextureKind::Solid:
       return a;
     case TextureKind::Checker: {
