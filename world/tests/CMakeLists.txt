@@ -7,6 +7,7 @@ add_executable(world_tests
   test_scene_loader.cpp
   test_render_analytic.cpp
   test_render_incremental.cpp
+  test_render_digest.cpp
   test_depth_model.cpp
   test_sensor_shared.cpp
   test_physics.cpp
