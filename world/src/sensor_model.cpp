@@ -228,7 +228,8 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
     // The row's hole probabilities phi(hole field) and correlated noise, computed ahead in SSE.
     std::vector<float> hole_p(static_cast<std::size_t>(W)), noise_v(static_cast<std::size_t>(W));
     std::vector<std::uint64_t> hash_row(static_cast<std::size_t>(W));
-    std::vector<double> err_row(static_cast<std::size_t>(W));
+    std::vector<double> err_row(static_cast<std::size_t>(W)), partner_row(static_cast<std::size_t>(W));
+    std::vector<std::uint8_t> edge_row(static_cast<std::size_t>(W));
     for (int y = rows.begin(); y != rows.end(); ++y) {
       const float* row_ideal = &ideal[static_cast<std::size_t>(y) * W];
       float* row_out = &depth.data[static_cast<std::size_t>(y) * W];
@@ -276,6 +277,45 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
         hash_row[xs] = h;
         if (sw.noise) err_row[xs] = m.sigma_d * (a_white * gauss[h >> 48] + a_corr * noise_v[xs]);
       }
+      // The neighbour across the largest depth jump of every pixel, two per instruction without
+      // branches: the same double operations in the same order (left, right, up, down) as look()
+      // in the pass below, which does the odd last column.
+      const int paired = W & ~1;
+      {
+        const __m128d zero = _mm_setzero_pd(), inf = _mm_set1_pd(std::numeric_limits<double>::infinity());
+        const __m128d jump_rel = _mm_set1_pd(m.edge_jump);
+        const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7FFFFFFFFFFFFFFFll));
+        const __m128d all = _mm_castsi128_pd(_mm_set1_epi32(-1));
+        const float* up = y > 0 ? row_ideal - W : nullptr;
+        const float* down = y + 1 < H ? row_ideal + W : nullptr;
+        auto load2 = [](const float* p) {
+          return _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))));
+        };
+        for (int x = 0; x < paired; x += 2) {
+          const __m128d z = load2(row_ideal + x);
+          __m128d worst = zero, partner = zero, edge = zero;
+          auto look2 = [&](__m128d zn, __m128d present) {
+            const __m128d hit = _mm_cmpgt_pd(zn, zero);
+            const __m128d jump = _mm_or_pd(_mm_and_pd(hit, _mm_and_pd(_mm_sub_pd(zn, z), abs_mask)), _mm_andnot_pd(hit, inf));
+            const __m128d other = _mm_or_pd(_mm_and_pd(hit, zn), _mm_andnot_pd(hit, z));
+            const __m128d thr = _mm_mul_pd(jump_rel, _mm_min_pd(other, z));  // std::min(z, other)
+            const __m128d take = _mm_and_pd(present, _mm_and_pd(_mm_cmpgt_pd(jump, thr), _mm_cmpgt_pd(jump, worst)));
+            worst = _mm_or_pd(_mm_and_pd(take, jump), _mm_andnot_pd(take, worst));
+            partner = _mm_or_pd(_mm_and_pd(take, zn), _mm_andnot_pd(take, partner));
+            edge = _mm_or_pd(edge, take);
+          };
+          const float left0 = x > 0 ? row_ideal[x - 1] : 0.f, right1 = x + 2 < W ? row_ideal[x + 2] : 0.f;
+          look2(_mm_set_pd(row_ideal[x], left0), _mm_castsi128_pd(_mm_set_epi64x(-1, x > 0 ? -1 : 0)));
+          look2(_mm_set_pd(right1, row_ideal[x + 1]), _mm_castsi128_pd(_mm_set_epi64x(x + 2 < W ? -1 : 0, -1)));
+          if (up) look2(load2(up + x), all);
+          if (down) look2(load2(down + x), all);
+          _mm_storeu_pd(&partner_row[static_cast<std::size_t>(x)], partner);
+          const int bits = _mm_movemask_pd(edge);
+          edge_row[static_cast<std::size_t>(x)] = bits & 1;
+          edge_row[static_cast<std::size_t>(x) + 1] = (bits >> 1) & 1;
+        }
+        for (int x = paired; x < W; ++x) partner_row[static_cast<std::size_t>(x)] = 0, edge_row[static_cast<std::size_t>(x)] = 0;
+      }
       int kept = 0;
       for (int x = 0; x < W; ++x) {
         const std::size_t i = static_cast<std::size_t>(y) * W + x;
@@ -288,8 +328,8 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
         // One hash per pixel: its top 16 bits pick the white noise, two 24-bit fields the edge draws.
         const std::uint64_t h = hash_row[static_cast<std::size_t>(x)];
         // The neighbour across the largest depth jump (a silhouette against nothing counts too).
-        double partner = 0, worst = 0;
-        bool edge = false;
+        double partner = partner_row[static_cast<std::size_t>(x)], worst = 0;
+        bool edge = edge_row[static_cast<std::size_t>(x)] != 0;
         auto look = [&](int nx, int ny) {
           if (nx < 0 || ny < 0 || nx >= W || ny >= H) return;
           const float zn = ideal[static_cast<std::size_t>(ny) * W + nx];
@@ -299,7 +339,7 @@ void apply_sensor_model(const SensorModel& m, const SensorSwitches& sw, const Ca
             partner = zn;
           }
         };
-        look(x - 1, y), look(x + 1, y), look(x, y - 1), look(x, y + 1);
+        if (x >= paired) look(x - 1, y), look(x + 1, y), look(x, y - 1), look(x, y + 1);
         if (valid && sw.holes) {
           double keep = 1.0 - m.dropout;
           if (have_surface) {
