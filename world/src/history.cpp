@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <functional>
+#include <future>
 #include <optional>
 
 namespace bcse::world {
@@ -61,18 +62,33 @@ History World::play_history(const HistoryOptions& opt) {
   Vec3 shoulder = Vec3::Zero();
   int current_event = -1;
 
+  // A frame renders on a thread of its own while the script goes on stepping Bullet (one thread)
+  // towards the next frame: the renderer holds the poses it was given, physics never touches it,
+  // so the images are those of rendering in turn, and Bullet's steps fill the cores' idle time.
+  std::future<RenderResult> rendering;
+  std::shared_ptr<RgbdFrame> rendering_frame;
+  std::size_t rendering_index = 0;
+  auto finish = [&] {
+    if (!rendering.valid()) return;
+    RenderResult r = rendering.get();
+    rendering_frame->color = std::move(r.color);
+    rendering_frame->depth = std::move(r.depth);
+    if (opt.keep_masks) {
+      h.truth[rendering_index].instance = std::move(r.instance);
+      h.truth[rendering_index].part = std::move(r.part);
+    }
+    rendering_frame.reset();
+  };
   auto emit = [&](bool last = false) {
+    finish();  // the renderer is free again
     const bool render = opt.render_video || last;
     sync_renderer();
     if (hand_visible) renderer_->set_hand(hand, shoulder);
     else renderer_->show_hand(false);
     RenderOptions ro = opt.render;
     ro.frame_index = h.video.frames.size();
-    RenderResult r = render ? renderer_->render(scene_.T_base_camera, scene_.intrinsics, ro) : RenderResult{};
     auto f = std::make_shared<RgbdFrame>();
     f->stamp = static_cast<double>(h.video.frames.size()) * dt;
-    f->color = std::move(r.color);
-    f->depth = std::move(r.depth);
     f->intrinsics = scene_.intrinsics;
     f->T_base_camera = opt.frame_camera ? *opt.frame_camera : scene_.T_base_camera;
     FrameTruth t;
@@ -81,9 +97,10 @@ History World::play_history(const HistoryOptions& opt) {
     t.event = current_event;
     t.hand_visible = hand_visible;
     t.T_base_hand = hand;
-    if (opt.keep_masks) {
-      t.instance = std::move(r.instance);
-      t.part = std::move(r.part);
+    if (render) {
+      rendering_frame = f;
+      rendering_index = h.truth.size();
+      rendering = std::async(std::launch::async, [this, ro] { return renderer_->render(scene_.T_base_camera, scene_.intrinsics, ro); });
     }
     h.video.frames.push_back(std::move(f));
     h.truth.push_back(std::move(t));
@@ -236,6 +253,7 @@ History World::play_history(const HistoryOptions& opt) {
     current_event = -1;
   }
   for (int i = 0, n = frames_for(opt.still_after * speed); i < n; ++i) emit(i + 1 == n);
+  finish();
   return h;
 }
 
