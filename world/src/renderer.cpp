@@ -21,6 +21,7 @@ struct PartGeom {
   std::vector<Eigen::Vector3i> t;
   std::vector<Eigen::Vector3f> n;  // unit face normals, local frame
   Material material;
+  detail::Albedo albedo{Material{}};  // of `material`
   std::uint16_t part_id = 0;
 };
 
@@ -103,6 +104,7 @@ struct Renderer::Impl {
         g.n.push_back(len > 0 ? Eigen::Vector3f(n / len) : Eigen::Vector3f::UnitZ());
       }
       g.material = parts[i].material;
+      g.albedo = detail::Albedo(g.material);
       g.part_id = part_ids[i];
       RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
       auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
@@ -403,12 +405,14 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
   std::size_t traced = 0;
   for (auto t : tiles) traced += t == 2;
   im.traced_fraction = tiles.empty() ? 1.0 : static_cast<double>(traced) / static_cast<double>(tiles.size());
-  RenderResult out;
-  out.color = std::move(pc.rgb);
-  out.depth = std::move(pc.depth);
-  out.instance = std::move(pc.instance);
-  out.part = std::move(pc.part);
+  // The tiles are traced into the cache's own buffers, kept from render to render (no fresh
+  // allocation, no copy back); the result gets one copy of each, the depth written by the sensor
+  // model straight from the cached ideal depth.
   IdealSurface& surf = pc.surf;
+  // The rays' camera-frame x and y per column and per row (the same divisions, once per render).
+  std::vector<float> ray_x(static_cast<std::size_t>(4 * TX)), ray_y(static_cast<std::size_t>(4 * TY));
+  for (int x = 0; x < 4 * TX; ++x) ray_x[static_cast<std::size_t>(x)] = static_cast<float>((x - K.cx) / K.fx);
+  for (int y = 0; y < 4 * TY; ++y) ray_y[static_cast<std::size_t>(y)] = static_cast<float>((y - K.cy) / K.fy);
 
   tbb::parallel_for(tbb::blocked_range<int>(0, TY), [&](const tbb::blocked_range<int>& rows) {
     for (int ty = rows.begin(); ty != rows.end(); ++ty) {
@@ -452,7 +456,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
             const int x = tx * 4 + (k & 3), y = ty * 4 + (k >> 2);
             const PixelCache::Shade& sd = pc.shade[static_cast<std::size_t>(y) * W + x];
             const float light = sh.tfar[k] < 0 ? sd.dark : sd.lit;
-            std::uint8_t* px = &out.color.at(x, y, 0);
+            std::uint8_t* px = &pc.rgb.at(x, y, 0);
             for (int c = 0; c < 3; ++c) px[c] = static_cast<std::uint8_t>(std::clamp(255.f * sd.albedo[c] * light, 0.f, 255.f));
           }
           continue;
@@ -463,8 +467,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
           const int x = tx * 4 + (k & 3), y = ty * 4 + (k >> 2);
           valid[k] = (x < W && y < H) ? -1 : 0;
           // Camera-frame direction with z = 1, so the hit distance t is the depth along the optical axis.
-          const Eigen::Vector3f d = Rc * Eigen::Vector3f(static_cast<float>((x - K.cx) / K.fx),
-                                                         static_cast<float>((y - K.cy) / K.fy), 1.f);
+          const Eigen::Vector3f d = Rc * Eigen::Vector3f(ray_x[static_cast<std::size_t>(x)], ray_y[static_cast<std::size_t>(y)], 1.f);
           rh.ray.org_x[k] = org.x();
           rh.ray.org_y[k] = org.y();
           rh.ray.org_z[k] = org.z();
@@ -529,12 +532,12 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
         for (int k = 0; k < 16; ++k) {
           if (!valid[k]) continue;
           const int x = tx * 4 + (k & 3), y = ty * 4 + (k >> 2);
-          std::uint8_t* px = &out.color.at(x, y, 0);
+          std::uint8_t* px = &pc.rgb.at(x, y, 0);
           if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) {
             // Nothing hit: the cached pixel may have held a body.
-            out.instance.at(x, y) = 0;
-            out.part.at(x, y) = 0;
-            out.depth.at(x, y) = 0.f;
+            pc.instance.at(x, y) = 0;
+            pc.part.at(x, y) = 0;
+            pc.depth.at(x, y) = 0.f;
             if (!pc.cast.empty()) pc.cast[static_cast<std::size_t>(y) * W + x] = 0;
             if (!surf.albedo.empty()) {
               const std::size_t i = static_cast<std::size_t>(y) * W + x;
@@ -577,7 +580,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
           }
           const float light = svalid[k] && sh.tfar[k] < 0 ? dark : lit;  // occluded: tfar set to -inf
           const bool need_albedo = o.color || !surf.albedo.empty();
-          const Eigen::Vector3f a = need_albedo ? detail::albedo(g.material, pl) : Eigen::Vector3f::Zero();
+          const Eigen::Vector3f a = need_albedo ? g.albedo.at(pl) : Eigen::Vector3f::Zero();
           if (o.color)
             for (int c = 0; c < 3; ++c) px[c] = static_cast<std::uint8_t>(std::clamp(255.f * a[c] * light, 0.f, 255.f));
           if (!pc.cast.empty()) {
@@ -590,10 +593,10 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
               for (int c = 0; c < 3; ++c) sd.albedo[c] = a[c];
             }
           }
-          out.instance.at(x, y) = b.instance_id;
-          out.part.at(x, y) = g.part_id;
+          pc.instance.at(x, y) = b.instance_id;
+          pc.part.at(x, y) = g.part_id;
           // Every hit keeps its depth here; range limits and sensor effects come after the pass.
-          out.depth.at(x, y) = rh.ray.tfar[k];
+          pc.depth.at(x, y) = rh.ray.tfar[k];
           if (!surf.albedo.empty()) {
             const std::size_t i = static_cast<std::size_t>(y) * W + x;
             surf.cos_view[i] = std::abs(n.dot(d) / d.norm());
@@ -603,15 +606,15 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
       }
     }
   });
-  // The traced pixels are the cache for the next render; the sensor model works on copies.
-  pc.rgb = out.color;
-  pc.depth = out.depth;
-  pc.instance = out.instance;
-  pc.part = out.part;
+  RenderResult out;
+  out.color = pc.rgb;
+  out.instance = pc.instance;
+  out.part = pc.part;
   if (sensor) {
-    apply_sensor_model(o.sensor, {o.depth_noise, o.depth_holes, o.seed, o.frame_index}, K, surf, out.depth,
+    apply_sensor_model(o.sensor, {o.depth_noise, o.depth_holes, o.seed, o.frame_index}, K, surf, pc.depth, out.depth,
                        o.color ? &out.color : nullptr);
   } else {
+    out.depth = pc.depth;
     for (float& z : out.depth.data)
       if (z < K.min_depth || z > K.max_depth) z = 0.f;
   }
