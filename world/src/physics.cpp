@@ -17,6 +17,9 @@ namespace bcse::world {
 namespace {
 
 constexpr double kStep = 1.0 / 240.0;
+// At rest: under 4 mm/s and 0.05 rad/s for 12 steps (50 ms) in a row.
+constexpr double kRestLinear = 0.004, kRestAngular = 0.05;
+constexpr int kRestSteps = 12;
 
 btTransform to_bt(const Pose& T) {
   const Eigen::Quaterniond q(T.linear());
@@ -45,6 +48,25 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   std::vector<bool> held;
   std::vector<bool> dynamic;
+  std::vector<int> calm;  // steps in a row at rest, per body
+
+  // Wakes the dynamic bodies whose bounds come within 2 mm of `lo`-`hi`: what may rest on or lean
+  // against a body that is taken away or moved (Bullet wakes a sleeping body when an awake one
+  // touches it, not when its support disappears).
+  void wake_near(const btVector3& lo, const btVector3& hi, std::size_t except) {
+    const btVector3 pad(0.002, 0.002, 0.002);
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      if (i == except || !dynamic[i] || held[i]) continue;
+      btVector3 a, b;
+      bodies[i]->getAabb(a, b);
+      if (TestAabbAgainstAabb2(a, b, lo - pad, hi + pad)) bodies[i]->activate(true);
+    }
+  }
+  void wake_near(std::size_t body) {
+    btVector3 lo, hi;
+    bodies[body]->getCollisionShape()->getAabb(bodies[body]->getWorldTransform(), lo, hi);
+    wake_near(lo, hi, body);
+  }
 
   btCollisionShape* keep(btCollisionShape* s, double margin) {
     s->setMargin(static_cast<btScalar>(margin));
@@ -116,10 +138,12 @@ PhysicsWorld::PhysicsWorld(const Scene& scene) : impl_(std::make_unique<Impl>())
     auto body = std::make_unique<btRigidBody>(info);
     body->setUserIndex(static_cast<int>(i));
     if (!is_static) body->setCcdMotionThreshold(0.005), body->setCcdSweptSphereRadius(0.004);
+    body->setSleepingThresholds(kRestLinear, kRestAngular);
     im.world.addRigidBody(body.get());
     im.bodies.push_back(std::move(body));
     im.held.push_back(false);
     im.dynamic.push_back(!is_static);
+    im.calm.push_back(0);
   }
 }
 
@@ -128,9 +152,30 @@ PhysicsWorld::~PhysicsWorld() {
     if (!impl_->held[i]) impl_->world.removeRigidBody(impl_->bodies[i].get());
 }
 
+// Resting bodies go to sleep: Bullet's own deactivation (ISLAND_SLEEPING: not integrated, the pose
+// stays exactly as it is), with the at-rest test above as each body's timer instead of Bullet's
+// global one (2 s under the sleeping thresholds, which would keep a body awake through most of the
+// next event). A body at rest for 50 ms is marked WANTS_DEACTIVATION, and Bullet puts its island
+// (the bodies whose bounds overlap, 2 cm contact margin included) to sleep once none of them is
+// still moving; it wakes the island when an awake body touches it. Awake resting bodies jitter by
+// micrometres every step (contact-solver noise far under the sensor's 1 mm depth steps), and every
+// such change makes the renderer trace the body's tiles again in every frame.
 void PhysicsWorld::step(double dt) {
+  Impl& im = *impl_;
   const int n = static_cast<int>(std::lround(dt / kStep));
-  for (int i = 0; i < n; ++i) impl_->world.stepSimulation(static_cast<btScalar>(kStep), 0, static_cast<btScalar>(kStep));
+  for (int s = 0; s < n; ++s) {
+    im.world.stepSimulation(static_cast<btScalar>(kStep), 0, static_cast<btScalar>(kStep));
+    for (std::size_t i = 0; i < im.bodies.size(); ++i) {
+      btRigidBody& b = *im.bodies[i];
+      if (!im.dynamic[i] || im.held[i] || b.getActivationState() != ACTIVE_TAG) {
+        im.calm[i] = 0;
+        continue;
+      }
+      const bool rest = b.getLinearVelocity().length() <= kRestLinear && b.getAngularVelocity().length() <= kRestAngular;
+      im.calm[i] = rest ? im.calm[i] + 1 : 0;
+      if (im.calm[i] >= kRestSteps) b.setActivationState(WANTS_DEACTIVATION);
+    }
+  }
 }
 
 bool PhysicsWorld::at_rest() const {
@@ -138,7 +183,7 @@ bool PhysicsWorld::at_rest() const {
     if (!impl_->dynamic[i] || impl_->held[i]) continue;
     const btRigidBody& b = *impl_->bodies[i];
     if (!b.isActive()) continue;
-    if (b.getLinearVelocity().length() > 0.004 || b.getAngularVelocity().length() > 0.05) return false;
+    if (b.getLinearVelocity().length() > kRestLinear || b.getAngularVelocity().length() > kRestAngular) return false;
   }
   return true;
 }
@@ -146,7 +191,7 @@ bool PhysicsWorld::at_rest() const {
 double PhysicsWorld::settle(double max_time) {
   double t = 0;
   int calm = 0;
-  while (t < max_time && calm < 12) {
+  while (t < max_time && calm < kRestSteps) {
     step(kStep);
     t += kStep;
     calm = at_rest() ? calm + 1 : 0;
@@ -154,21 +199,27 @@ double PhysicsWorld::settle(double max_time) {
   return t;
 }
 
+bool PhysicsWorld::asleep(int body) const {
+  return impl_->bodies.at(body)->getActivationState() == ISLAND_SLEEPING;
+}
+
 Pose PhysicsWorld::pose(int body) const { return from_bt(impl_->bodies.at(body)->getWorldTransform()); }
 
 void PhysicsWorld::set_pose(int body, const Pose& T) {
   btRigidBody& b = *impl_->bodies.at(body);
+  if (!impl_->held[body]) impl_->wake_near(static_cast<std::size_t>(body));  // what it leaves
   b.setWorldTransform(to_bt(T));
   b.setInterpolationWorldTransform(b.getWorldTransform());
   b.setLinearVelocity(btVector3(0, 0, 0));
   b.setAngularVelocity(btVector3(0, 0, 0));
   b.clearForces();
   if (impl_->dynamic[body]) b.activate(true);
-  if (!impl_->held[body]) impl_->world.updateSingleAabb(&b);
+  if (!impl_->held[body]) impl_->world.updateSingleAabb(&b);  // Bullet wakes what it lands on
 }
 
 void PhysicsWorld::hold(int body) {
   if (impl_->held.at(body)) return;
+  impl_->wake_near(static_cast<std::size_t>(body));  // what rested on or against it
   impl_->world.removeRigidBody(impl_->bodies[body].get());
   impl_->held[body] = true;
 }
@@ -178,10 +229,7 @@ void PhysicsWorld::release(int body, const Pose& T) {
     impl_->held[body] = false;
     impl_->world.addRigidBody(impl_->bodies[body].get());
   }
-  set_pose(body, T);
-  // Wake neighbours: a placement may land on a sleeping body.
-  for (std::size_t i = 0; i < impl_->bodies.size(); ++i)
-    if (impl_->dynamic[i] && !impl_->held[i]) impl_->bodies[i]->activate(true);
+  set_pose(body, T);  // awake: Bullet wakes what it lands on
 }
 
 bool PhysicsWorld::held(int body) const { return impl_->held.at(body); }

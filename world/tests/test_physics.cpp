@@ -66,3 +66,55 @@ TEST(Physics, AllowedContainmentSettlesInPlace) {
     EXPECT_LT((w.pose(static_cast<int>(i)).translation() - s.bodies[i].pose.translation()).norm(), 0.01)
         << s.bodies[i].name << " moved while the scene settled";
 }
+
+// Bodies at rest sleep (Bullet's deactivation): their poses stay exactly as they are, so the
+// renderer does not trace them again for micrometre solver jitter.
+TEST(Physics, RestingBodiesSleepAndKeepTheirPosesExactly) {
+  const Scene s = scene_of("  - {name: block, type: box, size: [0.05, 0.05, 0.05], position: [0.5, 0.0, 0.03]}\n"
+                           "  - {name: can, type: cylinder, radius: 0.03, height: 0.1, position: [0.5, 0.15, 0.055]}\n");
+  PhysicsWorld w(s);
+  w.settle(3.0);
+  w.step(0.05);
+  const int block = s.find("block"), can = s.find("can");
+  EXPECT_TRUE(w.asleep(block));
+  EXPECT_TRUE(w.asleep(can));
+  const bcse::Pose a = w.pose(block), b = w.pose(can);
+  w.step(1.0);
+  EXPECT_EQ(w.pose(block).matrix(), a.matrix());
+  EXPECT_EQ(w.pose(can).matrix(), b.matrix());
+  EXPECT_NEAR(a.translation().z(), 0.025, 0.003);  // asleep where it came to rest
+}
+
+// A sleeping body wakes when what it rests on is taken away, and falls.
+TEST(Physics, ASleepingBodyFallsWhenItsSupportIsHeld) {
+  const Scene s = scene_of("  - {name: low, type: box, size: [0.06, 0.06, 0.05], position: [0.5, 0.0, 0.025]}\n"
+                           "  - {name: top, type: box, size: [0.04, 0.04, 0.04], position: [0.5, 0.0, 0.071]}\n");
+  PhysicsWorld w(s);
+  w.settle(3.0);
+  w.step(0.05);
+  const int low = s.find("low"), top = s.find("top");
+  ASSERT_TRUE(w.asleep(top));
+  EXPECT_NEAR(w.pose(top).translation().z(), 0.07, 0.003);  // on the lower box
+  w.hold(low);
+  w.settle(3.0);
+  EXPECT_FALSE(w.held(top));
+  EXPECT_NEAR(w.pose(top).translation().z(), 0.02, 0.003);  // on the table
+}
+
+// Released on a sleeping body, an object does not pass through it (Bullet wakes the island).
+TEST(Physics, AnObjectPutDownOnASleepingBodyRestsOnIt) {
+  const Scene s = scene_of("  - {name: low, type: box, size: [0.08, 0.08, 0.05], position: [0.5, 0.0, 0.025]}\n"
+                           "  - {name: top, type: box, size: [0.04, 0.04, 0.04], position: [0.3, 0.0, 0.02]}\n");
+  PhysicsWorld w(s);
+  w.settle(3.0);
+  w.step(0.05);
+  const int low = s.find("low"), top = s.find("top");
+  ASSERT_TRUE(w.asleep(low));
+  w.hold(top);
+  bcse::Pose P = w.pose(top);
+  P.translation() = Vec3(0.51, 0.0, 0.075);
+  w.release(top, P);
+  w.settle(3.0);
+  EXPECT_NEAR(w.pose(top).translation().z(), 0.07, 0.003);
+  EXPECT_NEAR(w.pose(low).translation().z(), 0.025, 0.003);
+}

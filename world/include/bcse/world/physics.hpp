@@ -23,11 +23,14 @@ class PhysicsWorld {
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
 
-  /// Advances the simulation by `dt` seconds in fixed steps of 1/240 s.
+  /// Advances the simulation by `dt` seconds in fixed steps of 1/240 s. A body at rest (under
+  /// 4 mm/s and 0.05 rad/s for 50 ms) goes to sleep with its neighbours: its pose stays exactly
+  /// unchanged until an awake body touches it or what it rests on is held or moved.
   void step(double dt);
   /// Steps until every active object is at rest or `max_time` passes; returns the simulated time.
   double settle(double max_time = 3.0);
   bool at_rest() const;
+  bool asleep(int body) const;  ///< Bullet's ISLAND_SLEEPING
 
   Pose pose(int body) const;
   /// Teleports a body and clears its velocity.
