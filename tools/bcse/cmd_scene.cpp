@@ -20,7 +20,7 @@ Command add_scene_command(CLI::App& app) {
     std::uint64_t seed = 0;
     int count = 1;
     std::vector<std::string> files;
-    bool reach = false, heavy = false, no_reach = false;
+    bool reach = false, heavy = false, no_reach = false, grasps = false;
     int hemisphere = 100;
   };
   auto o = std::make_shared<Opts>();
@@ -53,6 +53,7 @@ Command add_scene_command(CLI::App& app) {
   check->add_flag("--heavy", o->heavy,
                   "with --reach: heavy occlusion, i.e. no top view and at most 20% of the reachable hemisphere views "
                   "show a hidden target");
+  check->add_flag("--grasps", o->grasps, "with --reach: print every grasp candidate's outcome, not only when none is feasible");
   check->add_option("--hemisphere", o->hemisphere, "with --heavy: reachable hemisphere views sampled")
       ->check(CLI::PositiveNumber);
 #endif
@@ -108,7 +109,7 @@ Command add_scene_command(CLI::App& app) {
                       ro.hemisphere_views = o->heavy ? o->hemisphere : 0;
                       ro.stop_early = false;  // report every feasible grasp and seeing view
                       const auto r = reach::check_scene_reach(f, ro);
-                      std::cout << reach::format_reach(r);
+                      std::cout << reach::format_reach(r, o->grasps);
                       if (!r.ok()) {
                         ok = false;
                         if (r.observation_ok) std::cout << f << ": error: some query cannot be solved by the arm\n";

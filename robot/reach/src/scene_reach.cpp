@@ -10,6 +10,7 @@
 #include <bcse/world/world.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -152,6 +153,84 @@ std::string try_grasp(Arm& arm, robot::SafeArm& safe, const world::Scene& scene,
   return "";
 }
 
+/// A feasible grasp's fingers, checked against the views the arm can take: the points of
+/// each finger's box swept from the pre-grasp to the grasp (free space a careful method must
+/// have seen before it moves a finger there) and the target surface each finger closes on.
+struct GraspProbe {
+  std::string name;
+  Pose T_base_grasp;
+  double half_width = 0, hx = 0, z0 = 0, z1 = 0;  ///< closing region in the grasp frame
+  std::array<std::vector<Vec3>, 2> points;        ///< finger space, base frame
+  std::array<std::vector<char>, 2> seen;
+  std::array<std::size_t, 2> contacts{0, 0};
+
+  GraspProbe(std::string n, const Grasp& g, const robot::GripperSpec& spec, double approach, double step = 0.005)
+      : name(std::move(n)), T_base_grasp(g.T_base_grasp), half_width(0.5 * g.width), hx(0.5 * spec.finger_size.x()),
+        z0(spec.finger_centre_z - 0.5 * spec.finger_size.z()), z1(spec.finger_centre_z + 0.5 * spec.finger_size.z()) {
+    const auto steps = [&](double len) { return std::max(2, static_cast<int>(std::ceil(len / step)) + 1); };
+    const double ty = spec.finger_size.y(), za = z0 - approach;
+    const int nx = steps(2 * hx), ny = steps(ty), nz = steps(z1 - za);
+    for (int f = 0; f < 2; ++f) {
+      const double side = f ? -1.0 : 1.0;
+      for (int i = 0; i < nx; ++i)
+        for (int j = 0; j < ny; ++j)
+          for (int k = 0; k < nz; ++k) {
+            const Vec3 local(-hx + 2 * hx * i / (nx - 1), side * (half_width + ty * j / (ny - 1)),
+                             za + (z1 - za) * k / (nz - 1));
+            points[f].push_back(T_base_grasp * local);
+          }
+      seen[f].assign(points[f].size(), 0);
+    }
+  }
+
+  /// One view's ideal depth and masks: finger points with a farther surface behind them
+  /// are seen free; target pixels between a finger and the grasp axis are its contacts.
+  void observe(const Pose& T_base_camera, const CameraIntrinsics& K, const world::RenderResult& r,
+               const world::TargetTruth& t) {
+    const Pose T_camera_base = T_base_camera.inverse();
+    for (int f = 0; f < 2; ++f)
+      for (std::size_t i = 0; i < points[f].size(); ++i) {
+        if (seen[f][i]) continue;
+        const Vec3 c = T_camera_base * points[f][i];
+        if (c.z() < K.min_depth) continue;
+        const auto uv = K.project(c);
+        if (!uv || !K.contains(uv->x(), uv->y())) continue;
+        const float d = r.depth.data[static_cast<std::size_t>(uv->y()) * r.depth.width + static_cast<std::size_t>(uv->x())];
+        if (d > 0 && d > c.z() + 0.005) seen[f][i] = 1;  // 0: no valid depth, nothing learned
+      }
+
+    const Pose T_grasp_camera = T_base_grasp.inverse() * T_base_camera;
+    const MaskImage& mask = t.part_id ? r.part : r.instance;
+    const std::uint16_t id = t.part_id ? t.part_id : t.instance_id;
+    for (int v = 0; v < r.depth.height; ++v)
+      for (int u = 0; u < r.depth.width; ++u) {
+        const std::size_t k = static_cast<std::size_t>(v) * r.depth.width + u;
+        if (mask.data[k] != id || r.depth.data[k] <= 0) continue;
+        const Vec3 g = T_grasp_camera * K.unproject(u + 0.5, v + 0.5, r.depth.data[k]);
+        // The target's outer centimetre on a finger's side: the surface that finger closes on
+        // (the candidates open 15 mm past the target's extent on each side).
+        if (std::abs(g.x()) > hx || g.z() < z0 || g.z() > z1 || std::abs(g.y()) > half_width ||
+            std::abs(g.y()) < half_width - 0.025)
+          continue;
+        ++contacts[g.y() >= 0 ? 0 : 1];
+      }
+  }
+
+  double share(int f) const {
+    return points[f].empty() ? 0.0 : double(std::count(seen[f].begin(), seen[f].end(), 1)) / points[f].size();
+  }
+  bool observable(const ReachOptions& o) const {
+    for (int f = 0; f < 2; ++f)
+      if (share(f) < o.observable_free_share || contacts[f] < o.observable_contact_points) return false;
+    return true;
+  }
+  std::string line(const ReachOptions& o) const {
+    return "grasp " + name + (observable(o) ? " observable" : " NOT observable") + ": finger space seen free " +
+           fixed(100 * share(0)) + "% and " + fixed(100 * share(1)) + "%, " + std::to_string(contacts[0]) + " and " +
+           std::to_string(contacts[1]) + " target points under the fingers";
+  }
+};
+
 }  // namespace
 
 bool SceneReach::ok() const {
@@ -219,11 +298,13 @@ SceneReach check_scene_reach(const std::filesystem::path& file, const ReachOptio
       r.problems.push_back("hidden target shows " + std::to_string(r.initial_pixels) + " pixels from the observation pose");
 
     // Grasps: the fixed candidate set, planned and simulated.
+    std::vector<GraspProbe> probes;
     for (const auto& c : grasp_candidates(t.box, arm.gripper.max_opening)) {
       ++r.grasps_tried;
       const std::string why = try_grasp(arm, safe, *scene, poses, t, c.grasp);
       r.grasp_log.push_back(c.name + ": " + (why.empty() ? std::string("ok") : why));
       if (why.empty()) {
+        probes.emplace_back(c.name, c.grasp, arm.gripper, arm.grasp_sim.approach_distance);
         if (r.grasp_found.empty()) r.grasp_found = c.name;
         ++r.grasps_feasible;
         if (o.stop_early) break;
@@ -232,6 +313,10 @@ SceneReach check_scene_reach(const std::filesystem::path& file, const ReachOptio
       }
     }
     if (r.grasps_feasible == 0) r.problems.push_back("no feasible grasp of " + std::to_string(r.grasps_tried) + " (" + r.grasp_failure + ")");
+    const auto observe = [&](const Pose& T, const world::RenderResult& view) {
+      for (auto& p : probes) p.observe(T, scene->intrinsics, view, t);
+    };
+    observe(out.T_observation, initial);
 
     if (!r.expect_visible) {
       // Views the arm reaches (IK, then the driver's planning check) that see the target.
@@ -240,10 +325,12 @@ SceneReach check_scene_reach(const std::filesystem::path& file, const ReachOptio
       for (const Pose& T : views_around(t.box.center, {0.35, 0.45}, {20, 35, 50, 65}, 12)) {
         if (T.translation().z() < 0.08) continue;
         if (!arm.model->ik_camera(T, obs.q, quick).ok) continue;  // cheap filter before rendering
-        if (target_pixels(w.render(T, render), t) < o.min_view_pixels) continue;
+        const world::RenderResult view = w.render(T, render);
+        if (target_pixels(view, t) < o.min_view_pixels) continue;
         ++r.views_tried;
         if (!safe.plan_camera_to(T).ok) continue;
         ++r.views_seen;
+        observe(T, view);
         if (o.stop_early && r.views_seen >= o.views_needed) break;
       }
       if (r.views_seen < o.views_needed)
@@ -279,7 +366,9 @@ SceneReach check_scene_reach(const std::filesystem::path& file, const ReachOptio
         for (std::size_t k = 0; k < m; ++k) {
           const Pose& T = reachable[k * reachable.size() / m];
           ++r.hemisphere_reachable;
-          if (target_pixels(w.render(T, render), t) >= o.show_pixels) ++r.hemisphere_showing;
+          const world::RenderResult view = w.render(T, render);
+          if (target_pixels(view, t) >= o.show_pixels) ++r.hemisphere_showing;
+          observe(T, view);
         }
         if (r.hemisphere_reachable < o.hemisphere_views)
           r.problems.push_back("only " + std::to_string(r.hemisphere_reachable) + " reachable hemisphere views of " +
@@ -289,12 +378,16 @@ SceneReach check_scene_reach(const std::filesystem::path& file, const ReachOptio
                                " reachable views show the target (at most " + fixed(100 * o.max_hemisphere_share) + "%)");
       }
     }
+    for (const auto& p : probes) {
+      r.grasps_observable += p.observable(o);
+      r.observability.push_back(p.line(o));
+    }
     out.queries.push_back(std::move(r));
   }
   return out;
 }
 
-std::string format_reach(const SceneReach& s) {
+std::string format_reach(const SceneReach& s, bool every_grasp) {
   std::ostringstream o;
   if (!s.observation_ok) {
     o << s.file << ": error: observation pose: " << s.observation_reason << "\n";
@@ -308,14 +401,17 @@ std::string format_reach(const SceneReach& s) {
       << (q.ok() ? "solvable" : "NOT solvable") << "; " << q.initial_pixels << " px initially; grasp "
       << (q.grasps_feasible ? q.grasp_found : std::string("none")) << " (" << q.grasps_feasible << " feasible of "
       << q.grasps_tried << " tried)";
+    if (q.grasps_feasible) o << ", " << q.grasps_observable << " observable";
     if (!q.expect_visible) o << "; " << q.views_seen << " reachable views see it";
     if (q.hemisphere_reachable)
       o << "; " << q.hemisphere_showing << " of " << q.hemisphere_reachable << " hemisphere views show it, top view "
         << q.top_view_pixels << " px";
     o << "\n";
     for (const auto& p : q.problems) o << "    problem: " << p << "\n";
-    if (q.grasps_feasible == 0)
+    if (q.grasps_feasible == 0 || every_grasp)
       for (const auto& g : q.grasp_log) o << "    grasp " << g << "\n";
+    if (every_grasp)
+      for (const auto& l : q.observability) o << "    " << l << "\n";
   }
   return o.str();
 }

@@ -95,6 +95,28 @@ TEST(SceneReach, HeavyOcclusionScenesMeetTheHeavyCriteria) {
   EXPECT_EQ(scenes, 4);
 }
 
+// A visible target is checked from the observation pose alone, which looks along +x: of the
+// can's top-down grasps, those closing across that view see both fingers' space; those closing
+// along it put a finger in the can's shadow, where a method that keeps its fingers out of
+// unknown space cannot plan it.
+TEST(SceneReach, AGraspWithAFingerInTheTargetsShadowIsNotObservable) {
+  reach::ReachOptions o;
+  o.stop_early = false;
+  const reach::SceneReach r = reach::check_scene_reach(fs::path(BCSE_SCENES_DIR) / "visible/visible_1.yaml", o);
+  ASSERT_FALSE(r.queries.empty());
+  const reach::QueryReach& q = r.queries.front();
+  ASSERT_EQ(q.target, "red_can");
+  const auto line = [&](const std::string& name) {
+    for (const auto& l : q.observability)
+      if (l.rfind("grasp " + name + " ", 0) == 0) return l;
+    return std::string("(not feasible)");
+  };
+  for (const char* across : {"top yaw 90", "top yaw 270"}) EXPECT_NE(line(across).find(" observable:"), std::string::npos) << line(across);
+  for (const char* along : {"top yaw 0", "top yaw 180"}) EXPECT_NE(line(along).find("NOT observable"), std::string::npos) << line(along);
+  EXPECT_GE(q.grasps_observable, 2);
+  EXPECT_LT(q.grasps_observable, q.grasps_feasible);
+}
+
 TEST(SceneReach, AnUnreachableObservationPoseIsAnError) {
   // The old scenes' camera, 0.12 m in front of the base at 0.52 m: out of the arm's reach.
   const fs::path dir = fs::temp_directory_path() / ("bcse_reach_" + std::to_string(::getpid()));

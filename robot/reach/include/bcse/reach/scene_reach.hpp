@@ -32,6 +32,13 @@ struct ReachOptions {
   int hemisphere_views = 0;
   double max_hemisphere_share = 0.2;
   bool heavy = false;               ///< also require: not shown by a top view, share <= max
+  /// A feasible grasp is "observable" when the views the arm can take (the observation
+  /// pose, the reachable views of the target, the hemisphere views) show at least this
+  /// share of each finger's swept space (pre-grasp to grasp) as free and some target
+  /// surface between each finger and the grasp axis: what a method that keeps its
+  /// fingers out of unknown space needs to plan it.
+  double observable_free_share = 0.9;
+  std::size_t observable_contact_points = 5;
 };
 
 struct QueryReach {
@@ -41,6 +48,10 @@ struct QueryReach {
   int grasps_tried = 0, grasps_feasible = 0;
   std::string grasp_found;         ///< the first feasible candidate ("top yaw 45", "side yaw 90")
   std::string grasp_failure;       ///< why the first candidate failed (when none is feasible)
+  /// Feasible grasps whose fingers' space and contacts the arm's views observe (see
+  /// ReachOptions::observable_free_share); one line per feasible grasp in `observability`.
+  int grasps_observable = 0;
+  std::vector<std::string> observability;
   std::vector<std::string> grasp_log;  ///< every candidate tried: "name: ok" or "name: reason"
   int views_tried = 0, views_seen = 0;  ///< reachable views with >= min_view_pixels
   std::size_t top_view_pixels = 0;
@@ -63,8 +74,9 @@ struct SceneReach {
 /// world::SceneError for a bad file.
 SceneReach check_scene_reach(const std::filesystem::path& file, const ReachOptions& options = {});
 
-/// Per-query lines with a verdict, for `bcse scene check --reach`.
-std::string format_reach(const SceneReach& r);
+/// Per-query lines with a verdict, for `bcse scene check --reach`; the grasp log of a query
+/// when none of its candidates is feasible, or always with `every_grasp` (`--grasps`).
+std::string format_reach(const SceneReach& r, bool every_grasp = false);
 
 /// Reachable-view candidates around a point: radii x elevations x azimuths, looking at it.
 std::vector<Pose> views_around(const Vec3& centre, const std::vector<double>& radii,
