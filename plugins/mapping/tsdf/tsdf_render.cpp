@@ -2,6 +2,7 @@
 // into a coarse image of distance ranges, then each pixel walks voxel by voxel
 // from just before the nearest block its ray can meet.
 #include "tsdf_kernel.hpp"
+#include "tsdf_ray.hpp"
 #include "tsdf_volume.hpp"
 
 #include <tbb/blocked_range.h>
@@ -89,38 +90,18 @@ std::vector<TsdfVolume::RayRange> TsdfVolume::surface_ranges(const CameraIntrins
 }
 
 std::optional<double> TsdfVolume::walk(const Vec3& o, const Vec3& dir, double t_begin, double t_end) const {
-  const double s = lat_.voxel;
   const int n[3] = {lat_.nx, lat_.ny, lat_.nz};
   constexpr double inf = std::numeric_limits<double>::infinity();
   const std::int64_t stride[3] = {1, n[0], std::int64_t(n[0]) * n[1]};
   const std::int64_t sstride[3] = {1, sn_[0], std::int64_t(sn_[0]) * sn_[1]};
-  // Where the ray crosses face k of axis a (the plane origin + k s), computed afresh
-  // each time rather than accumulated: the walk, and how it breaks ties between axes,
-  // then depends on the ray only, not on where it started.
-  double inv[3], base[3];
-  int i[3], step[3], up[3];
+  RayStart r;
+  if (!start_ray(lat_, o, dir, t_begin, t_end, r)) return std::nullopt;
+  int* const i = r.i;
+  const int* const step = r.step;
+  const int* const up = r.up;
+  const double t0 = r.t0, t1 = r.t1;
+  auto face = [&](int a, int k) { return r.face(a, k); };
   double tmax[3];
-  // The lattice box along the ray, for t >= 0 (box0) and within [t_begin, t_end].
-  double box0 = 0, box1 = inf;
-  for (int a = 0; a < 3; ++a) {
-    step[a] = dir[a] > 0 ? 1 : dir[a] < 0 ? -1 : 0;
-    up[a] = dir[a] > 0 ? 1 : 0;
-    inv[a] = step[a] ? 1.0 / dir[a] : 0.0;
-    base[a] = lat_.origin[a] - o[a];
-    if (!step[a]) {
-      if (base[a] > 0 || base[a] + n[a] * s < 0) return std::nullopt;
-      continue;
-    }
-    double ta = base[a] * inv[a], tb = (base[a] + n[a] * s) * inv[a];
-    if (ta > tb) std::swap(ta, tb);
-    box0 = std::max(box0, ta), box1 = std::min(box1, tb);
-  }
-  const double t0 = std::max(t_begin, box0), t1 = std::min(t_end, box1);
-  if (!(t0 <= t1)) return std::nullopt;
-  const double is = 1.0 / s;
-  for (int a = 0; a < 3; ++a)
-    i[a] = std::clamp(static_cast<int>(std::floor((o[a] + dir[a] * t0 - lat_.origin[a]) * is)), 0, n[a] - 1);
-  auto face = [&](int a, int k) { return step[a] ? (base[a] + k * s) * inv[a] : inf; };
   for (int a = 0; a < 3; ++a) tmax[a] = face(a, i[a] + up[a]);
   constexpr std::uint8_t kSurface = kHasOccupied | kHasNegative;
   std::int64_t j = lat_.index(i[0], i[1], i[2]);
@@ -139,15 +120,7 @@ std::optional<double> TsdfVolume::walk(const Vec3& o, const Vec3& dir, double t_
   std::int64_t skipped = -1;
   double skipped_t = 0;
   double t = t0;
-  // Where a walk from the ray's origin would have entered the first voxel: the
-  // midpoint of a skipped voxel's segment then does not depend on t_begin either.
-  double t_seg = t0;
-  if (t0 > box0) {
-    t_seg = box0;
-    for (int a = 0; a < 3; ++a)
-      if (step[a]) t_seg = std::max(t_seg, face(a, i[a] + 1 - up[a]));
-    t_seg = std::min(t_seg, t0);
-  }
+  double t_seg = r.t_seg;  // advanced to each voxel's entry as the walk goes
   for (;;) {
     if (!(sub_[static_cast<std::size_t>(sb)] & kSurface)) {
       // Jump to where the ray leaves this block, crossing the same voxel faces in the

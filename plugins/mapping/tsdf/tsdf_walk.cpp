@@ -14,6 +14,7 @@
 //    minus one voxel), so a free voxel cannot end the walk and is positive, and a
 //    negative one ends it exactly when the voxel before was positive.
 #include "tsdf_kernel.hpp"
+#include "tsdf_ray.hpp"
 #include "tsdf_volume.hpp"
 
 #include <algorithm>
@@ -27,39 +28,16 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::optional<double> TsdfVolume::walk_fast(const Vec3& o, const Vec3& dir, double t_begin, double t_end,
                                             const SurfaceBits& bits) const {
-  const double s = lat_.voxel;
   const int n[3] = {lat_.nx, lat_.ny, lat_.nz};
   const std::int64_t stride[3] = {1, n[0], std::int64_t(n[0]) * n[1]};
-  // Set-up as in walk(), expression for expression.
-  double inv[3], base[3];
-  int i[3], step[3], up[3];
-  double box0 = 0, box1 = kInf;
-  for (int a = 0; a < 3; ++a) {
-    step[a] = dir[a] > 0 ? 1 : dir[a] < 0 ? -1 : 0;
-    up[a] = dir[a] > 0 ? 1 : 0;
-    inv[a] = step[a] ? 1.0 / dir[a] : 0.0;
-    base[a] = lat_.origin[a] - o[a];
-    if (!step[a]) {
-      if (base[a] > 0 || base[a] + n[a] * s < 0) return std::nullopt;
-      continue;
-    }
-    double ta = base[a] * inv[a], tb = (base[a] + n[a] * s) * inv[a];
-    if (ta > tb) std::swap(ta, tb);
-    box0 = std::max(box0, ta), box1 = std::min(box1, tb);
-  }
-  const double t0 = std::max(t_begin, box0), t1 = std::min(t_end, box1);
-  if (!(t0 <= t1)) return std::nullopt;
-  const double is = 1.0 / s;
-  for (int a = 0; a < 3; ++a)
-    i[a] = std::clamp(static_cast<int>(std::floor((o[a] + dir[a] * t0 - lat_.origin[a]) * is)), 0, n[a] - 1);
-  auto face0 = [&](int a, int k) { return step[a] ? (base[a] + k * s) * inv[a] : kInf; };
-  double t_seg = t0;
-  if (t0 > box0) {
-    t_seg = box0;
-    for (int a = 0; a < 3; ++a)
-      if (step[a]) t_seg = std::max(t_seg, face0(a, i[a] + 1 - up[a]));
-    t_seg = std::min(t_seg, t0);
-  }
+  RayStart r;  // the same start as walk()'s
+  if (!start_ray(lat_, o, dir, t_begin, t_end, r)) return std::nullopt;
+  int* const i = r.i;
+  const int* const step = r.step;
+  const int* const up = r.up;
+  const double t0 = r.t0, t1 = r.t1;
+  auto face0 = [&](int a, int k) { return r.face(a, k); };
+  double t_seg = r.t_seg;
 
   // Per axis: the face the ray leaves its voxel by, and the one after it.
   double tmax[3], next[3];
