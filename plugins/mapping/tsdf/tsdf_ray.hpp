@@ -30,7 +30,7 @@ struct RayStart {
 
 /// The start of a walk along the unit ray o + t dir over t in [t_begin, t_end];
 /// false when that span misses the lattice box.
-inline bool start_ray(const VoxelLattice& lat, const Vec3& o, const Vec3& dir, double t_begin, double t_end,
+[[gnu::always_inline]] inline bool start_ray(const VoxelLattice& lat, const Vec3& o, const Vec3& dir, double t_begin, double t_end,
                       RayStart& r) {
   r.s = lat.voxel;
   const int n[3] = {lat.nx, lat.ny, lat.nz};
