@@ -222,16 +222,6 @@ DepthImage TsdfVolume::render(const CameraIntrinsics& k, const Pose& T) const {
         const RayRange& rr = cells[static_cast<std::size_t>(cy) * cells_x + cx];
         if (!(rr.t_min <= rr.t_max)) continue;  // no surface block projects here
         const int v1 = std::min(k.height, (cy + 1) * kCell), u1 = std::min(k.width, (cx + 1) * kCell);
-        // The fast walk leaves its secant steps until the cell's rays are walked, their
-        // trilinear reads fetched meanwhile: the cache misses of 16 rays then overlap.
-        struct Pending {
-          int u, v;
-          Vec3 d;
-          double dz;
-          WalkEnd e;
-        };
-        Pending pend[kCell * kCell];
-        int np = 0;
         for (int v = cy * kCell; v < v1; ++v)
           for (int u = cx * kCell; u < u1; ++u) {
             Vec3 dc((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
@@ -239,27 +229,9 @@ DepthImage TsdfVolume::render(const CameraIntrinsics& k, const Pose& T) const {
             const double t0 = std::max(0.0, double(rr.t_min) - margin);
             const double t1 = std::min(k.max_depth / dc.z(), double(rr.t_max) + margin);
             if (!(t0 < t1)) continue;
-            const Vec3 d = R * dc;
-            if constexpr (kFast) {
-              Pending& p = pend[np];
-              if (!walk_fast(o, d, t0, t1, bits, p.e)) continue;
-              if (!p.e.secant) {
-                out.at(u, v) = static_cast<float>(p.e.t * dc.z());
-                continue;
-              }
-              prefetch_field(o + d * p.e.prev_t);
-              prefetch_field(o + d * p.e.tm);
-              p.u = u, p.v = v, p.d = d, p.dz = dc.z();
-              ++np;
-            } else if (const auto t = walk(o, d, t0, t1)) {
-              out.at(u, v) = static_cast<float>(*t * dc.z());
-            }
+            const auto t = kFast ? walk_fast(o, R * dc, t0, t1, bits) : walk(o, R * dc, t0, t1);
+            if (t) out.at(u, v) = static_cast<float>(*t * dc.z());
           }
-        for (int q = 0; q < np; ++q) {
-          const Pending& p = pend[q];
-          const double t = secant(o, p.d, p.e.prev_t, p.e.tm, p.e.prev_sdf, p.e.sd);
-          out.at(p.u, p.v) = static_cast<float>(t * p.dz);
-        }
       }
   });
   return out;

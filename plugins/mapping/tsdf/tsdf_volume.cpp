@@ -300,21 +300,6 @@ double TsdfVolume::field(const Vec3& p, double fallback) const {
   return acc;
 }
 
-void TsdfVolume::prefetch_field(const Vec3& p) const {
-  // field()'s corner index, then the four rows of its 2x2x2 neighbourhood (sdf and state).
-  const Vec3 g = (p - lat_.origin) * (1.0 / lat_.voxel) - Vec3::Constant(0.5);
-  const int x0 = int(std::floor(g.x())), y0 = int(std::floor(g.y())), z0 = int(std::floor(g.z()));
-  if (x0 < 0 || y0 < 0 || z0 < 0 || x0 + 1 >= lat_.nx || y0 + 1 >= lat_.ny || z0 + 1 >= lat_.nz) return;
-  const std::size_t j0 = static_cast<std::size_t>(lat_.index(x0, y0, z0));
-  const std::size_t sy = static_cast<std::size_t>(lat_.nx), sz = sy * static_cast<std::size_t>(lat_.ny);
-  for (const std::size_t j : {j0, j0 + sy, j0 + sz, j0 + sz + sy}) {
-    __builtin_prefetch(&sdf_[j]);
-    __builtin_prefetch(&sdf_[j + 1]);
-    __builtin_prefetch(&state_[j]);
-    __builtin_prefetch(&state_[j + 1]);
-  }
-}
-
 Map::Ray TsdfVolume::cast(const Vec3& o, const Vec3& dir, double max_range) const {
   Map::Ray out;
   const double s = lat_.voxel, bs = s * kBrick;

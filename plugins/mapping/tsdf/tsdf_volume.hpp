@@ -76,24 +76,13 @@ class TsdfVolume {
     bool brick(std::size_t i) const { return (brick_bits[i >> 6] >> (i & 63)) & 1; }
   };
   SurfaceBits surface_bits() const;
-  /// How a walk ended on a surface: at `t`, or (secant) between the midpoints prev_t
-  /// and tm of two voxels whose sdf goes from prev_sdf > 0 to sd <= 0.
-  struct WalkEnd {
-    bool secant = false;
-    double t = 0, prev_t = 0, tm = 0;
-    float prev_sdf = 0, sd = 0;
-  };
   /// walk() with the same result bit for bit (tsdf_walk.cpp says how): whole 8^3 bricks
-  /// without a surface in one jump, surface flags from `bits`, the sdf read only where it
-  /// decides. It stops before the secant step (false: no surface), so that render_depth
-  /// can fetch the trilinear reads of several rays at once.
-  bool walk_fast(const Vec3& o, const Vec3& dir, double t_begin, double t_end, const SurfaceBits& bits,
-                 WalkEnd& end) const;
+  /// without a surface in one jump, surface flags from `bits`, the sdf read only where it decides.
+  std::optional<double> walk_fast(const Vec3& o, const Vec3& dir, double t_begin, double t_end,
+                                  const SurfaceBits& bits) const;
   /// The secant step both walks end with: the zero of the interpolated field between
   /// the two voxel midpoints (or of their own sdf values where the field does not bracket it).
   double secant(const Vec3& o, const Vec3& dir, double prev_t, double tm, float prev_sdf, float sd) const;
-  /// Starts loading what field(p) reads.
-  void prefetch_field(const Vec3& p) const;
   template <bool kFast>
   DepthImage render(const CameraIntrinsics& k, const Pose& T_base_camera) const;
   /// Trilinear sdf at p where all 8 neighbours are observed, else sdf_at(p), else `fallback`.

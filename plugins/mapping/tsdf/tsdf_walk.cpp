@@ -26,12 +26,12 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
-bool TsdfVolume::walk_fast(const Vec3& o, const Vec3& dir, double t_begin, double t_end, const SurfaceBits& bits,
-                           WalkEnd& end) const {
+std::optional<double> TsdfVolume::walk_fast(const Vec3& o, const Vec3& dir, double t_begin, double t_end,
+                                            const SurfaceBits& bits) const {
   const int n[3] = {lat_.nx, lat_.ny, lat_.nz};
   const std::int64_t stride[3] = {1, n[0], std::int64_t(n[0]) * n[1]};
   RayStart r;  // the same start as walk()'s
-  if (!start_ray(lat_, o, dir, t_begin, t_end, r)) return false;
+  if (!start_ray(lat_, o, dir, t_begin, t_end, r)) return std::nullopt;
   int* const i = r.i;
   const int* const step = r.step;
   const int* const up = r.up;
@@ -89,7 +89,7 @@ bool TsdfVolume::walk_fast(const Vec3& o, const Vec3& dir, double t_begin, doubl
         if (te[b] <= te[e]) e = b;
       }
       const double tE = te[e];
-      if (tE >= t1) return false;
+      if (tE >= t1) return std::nullopt;
       double t_last = t_seg;  // entry into the block's last voxel
       for (int b = 0; b < 3; ++b)
         if (b != e)
@@ -97,7 +97,7 @@ bool TsdfVolume::walk_fast(const Vec3& o, const Vec3& dir, double t_begin, doubl
       while (i[e] + up[e] != ke[e]) t_last = std::max(t_last, tmax[e]), advance(e);
       skipped = j, skipped_t = 0.5 * (t_last + tE);
       t = t_seg = tE;
-      if (i[e] + step[e] < 0 || i[e] + step[e] >= n[e]) return false;
+      if (i[e] + step[e] < 0 || i[e] + step[e] >= n[e]) return std::nullopt;
       advance(e);
       in_surface = bits.sub(sub_index());
       continue;
@@ -121,15 +121,10 @@ bool TsdfVolume::walk_fast(const Vec3& o, const Vec3& dir, double t_begin, doubl
     if (c >= kStateOccupied) {
       const float sd = sdf[j];
       if (prev_pos && sd <= 0) {
-        // Bracketed: walk()'s secant step, left to the caller.
-        end.secant = true, end.prev_t = prev_t, end.tm = tm, end.prev_sdf = sdf[prev_j], end.sd = sd;
-        return true;
+        return secant(o, dir, prev_t, tm, sdf[prev_j], sd);  // bracketed: walk()'s secant step
       }
       // Occupied and not reached from the positive side; a negative voxel is not in the band.
-      if (!prev_pos && c == kStateOccupied) {
-        end.secant = false, end.t = t;
-        return true;
-      }
+      if (!prev_pos && c == kStateOccupied) return t;
       prev_pos = sd > 0;  // occupied with sd > 0 after a positive voxel, or negative
       prev_j = j;
     } else {
@@ -138,9 +133,9 @@ bool TsdfVolume::walk_fast(const Vec3& o, const Vec3& dir, double t_begin, doubl
       prev_j = prev_pos ? j : prev_j;
     }
     prev_t = tm;
-    if (ta >= t1) return false;
+    if (ta >= t1) return std::nullopt;
     t = t_seg = tn;
-    if (i[a] + step[a] < 0 || i[a] + step[a] >= n[a]) return false;
+    if (i[a] + step[a] < 0 || i[a] + step[a] >= n[a]) return std::nullopt;
     advance(a);
     // Entering the next block along a?
     if ((i[a] & (kSub - 1)) == entry[a]) in_surface = bits.sub(sub_index());
