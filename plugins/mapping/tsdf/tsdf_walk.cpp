@@ -32,11 +32,14 @@ std::optional<double> TsdfVolume::walk_fast(const Vec3& o, const Vec3& dir, doub
   const std::int64_t stride[3] = {1, n[0], std::int64_t(n[0]) * n[1]};
   RayStart r;  // the same start as walk()'s
   if (!start_ray(lat_, o, dir, t_begin, t_end, r)) return std::nullopt;
-  int* const i = r.i;
-  const int* const step = r.step;
-  const int* const up = r.up;
-  const double t0 = r.t0, t1 = r.t1;
-  auto face0 = [&](int a, int k) { return r.face(a, k); };
+  // Copied out of r into locals, as this walk had them before the shared set-up (alternated
+  // runs put the version reading them from r 5-10% behind, within this machine's noise).
+  const double s = r.s, t0 = r.t0, t1 = r.t1;
+  const double base[3] = {r.base[0], r.base[1], r.base[2]}, inv[3] = {r.inv[0], r.inv[1], r.inv[2]};
+  int i[3] = {r.i[0], r.i[1], r.i[2]};
+  const int step[3] = {r.step[0], r.step[1], r.step[2]}, up[3] = {r.up[0], r.up[1], r.up[2]};
+  // RayStart::face, in the same expression.
+  auto face0 = [&](int a, int k) { return step[a] ? (base[a] + k * s) * inv[a] : kInf; };
   double t_seg = r.t_seg;
 
   // Per axis: the face the ray leaves its voxel by, and the one after it.
