@@ -80,6 +80,9 @@ class TsdfVolume {
   /// without a surface in one jump, surface flags from `bits`, the sdf read only where it decides.
   std::optional<double> walk_fast(const Vec3& o, const Vec3& dir, double t_begin, double t_end,
                                   const SurfaceBits& bits) const;
+  /// The secant step both walks end with: the zero of the interpolated field between
+  /// the two voxel midpoints (or of their own sdf values where the field does not bracket it).
+  double secant(const Vec3& o, const Vec3& dir, double prev_t, double tm, float prev_sdf, float sd) const;
   template <bool kFast>
   DepthImage render(const CameraIntrinsics& k, const Pose& T_base_camera) const;
   /// Trilinear sdf at p where all 8 neighbours are observed, else sdf_at(p), else `fallback`.

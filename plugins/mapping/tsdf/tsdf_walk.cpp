@@ -14,6 +14,7 @@
 //    minus one voxel), so a free voxel cannot end the walk and is positive, and a
 //    negative one ends it exactly when the voxel before was positive.
 #include "tsdf_kernel.hpp"
+#include "tsdf_ray.hpp"
 #include "tsdf_volume.hpp"
 
 #include <algorithm>
@@ -27,39 +28,19 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::optional<double> TsdfVolume::walk_fast(const Vec3& o, const Vec3& dir, double t_begin, double t_end,
                                             const SurfaceBits& bits) const {
-  const double s = lat_.voxel;
   const int n[3] = {lat_.nx, lat_.ny, lat_.nz};
   const std::int64_t stride[3] = {1, n[0], std::int64_t(n[0]) * n[1]};
-  // Set-up as in walk(), expression for expression.
-  double inv[3], base[3];
-  int i[3], step[3], up[3];
-  double box0 = 0, box1 = kInf;
-  for (int a = 0; a < 3; ++a) {
-    step[a] = dir[a] > 0 ? 1 : dir[a] < 0 ? -1 : 0;
-    up[a] = dir[a] > 0 ? 1 : 0;
-    inv[a] = step[a] ? 1.0 / dir[a] : 0.0;
-    base[a] = lat_.origin[a] - o[a];
-    if (!step[a]) {
-      if (base[a] > 0 || base[a] + n[a] * s < 0) return std::nullopt;
-      continue;
-    }
-    double ta = base[a] * inv[a], tb = (base[a] + n[a] * s) * inv[a];
-    if (ta > tb) std::swap(ta, tb);
-    box0 = std::max(box0, ta), box1 = std::min(box1, tb);
-  }
-  const double t0 = std::max(t_begin, box0), t1 = std::min(t_end, box1);
-  if (!(t0 <= t1)) return std::nullopt;
-  const double is = 1.0 / s;
-  for (int a = 0; a < 3; ++a)
-    i[a] = std::clamp(static_cast<int>(std::floor((o[a] + dir[a] * t0 - lat_.origin[a]) * is)), 0, n[a] - 1);
+  RayStart r;  // the same start as walk()'s
+  if (!start_ray(lat_, o, dir, t_begin, t_end, r)) return std::nullopt;
+  // Copied out of r into locals, as this walk had them before the shared set-up (alternated
+  // runs put the version reading them from r 5-10% behind, within this machine's noise).
+  const double s = r.s, t0 = r.t0, t1 = r.t1;
+  const double base[3] = {r.base[0], r.base[1], r.base[2]}, inv[3] = {r.inv[0], r.inv[1], r.inv[2]};
+  int i[3] = {r.i[0], r.i[1], r.i[2]};
+  const int step[3] = {r.step[0], r.step[1], r.step[2]}, up[3] = {r.up[0], r.up[1], r.up[2]};
+  // RayStart::face, in the same expression.
   auto face0 = [&](int a, int k) { return step[a] ? (base[a] + k * s) * inv[a] : kInf; };
-  double t_seg = t0;
-  if (t0 > box0) {
-    t_seg = box0;
-    for (int a = 0; a < 3; ++a)
-      if (step[a]) t_seg = std::max(t_seg, face0(a, i[a] + 1 - up[a]));
-    t_seg = std::min(t_seg, t0);
-  }
+  double t_seg = r.t_seg;
 
   // Per axis: the face the ray leaves its voxel by, and the one after it.
   double tmax[3], next[3];
@@ -143,12 +124,7 @@ std::optional<double> TsdfVolume::walk_fast(const Vec3& o, const Vec3& dir, doub
     if (c >= kStateOccupied) {
       const float sd = sdf[j];
       if (prev_pos && sd <= 0) {
-        // Bracketed: one secant step on the interpolated field (as in walk()).
-        const float prev_sdf = sdf[prev_j];
-        const double fa = field(o + dir * prev_t, prev_sdf);
-        const double fb = field(o + dir * tm, sd);
-        const double f = (fa > 0 && fb <= 0 && fa - fb > 0) ? fa / (fa - fb) : prev_sdf / double(prev_sdf - sd);
-        return prev_t + f * (tm - prev_t);
+        return secant(o, dir, prev_t, tm, sdf[prev_j], sd);  // bracketed: walk()'s secant step
       }
       // Occupied and not reached from the positive side; a negative voxel is not in the band.
       if (!prev_pos && c == kStateOccupied) return t;
