@@ -13,6 +13,7 @@ add_library(bcse_robot SHARED
   src/urdf_to_kdl.cpp
   src/robot_model.cpp
   src/inverse_kinematics.cpp
+  src/reach_bound.cpp
   src/bullet_shapes.cpp
   src/collision_checker.cpp
   src/joint_planner.cpp

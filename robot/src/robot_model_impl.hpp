@@ -1,6 +1,7 @@
 // Internal state of RobotModel, shared by the kinematics and collision sources.
 #pragma once
 
+#include "bcse/robot/reach_bound.hpp"
 #include "bcse/robot/robot_model.hpp"
 
 #include <kdl/chain.hpp>
@@ -9,6 +10,8 @@
 #include <urdf_world/types.h>
 
 #include <map>
+#include <memory>
+#include <mutex>
 
 namespace bcse::robot {
 
@@ -48,6 +51,9 @@ struct RobotModel::Impl {
   std::vector<int> fk_parent;
   std::vector<size_t> fk_order;
   void build_fk_tree();
+  /// reach_bound()'s cache, per link (bcse/robot/reach_bound.hpp).
+  mutable std::mutex reach_mutex;
+  mutable std::map<std::string, std::unique_ptr<ReachBound>> reach_bounds;
 
   int index_of(const std::string& link) const;
   const LinkChain& chain_of(const std::string& link) const;

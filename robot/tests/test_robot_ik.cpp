@@ -1,12 +1,14 @@
 #include "test_scene_fixtures.hpp"
 
 #include <bcse/robot/observation_pose.hpp>
+#include <bcse/robot/reach_bound.hpp>
 #include <bcse/robot/robot_model.hpp>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
+#include <numbers>
 #include <limits>
 
 using namespace bcse;
@@ -152,4 +154,67 @@ TEST(RobotIk, NonFinitePoseIsNeverReachable) {
     P.linear()(1, 2) = bad;
     EXPECT_FALSE(m->ik_camera(P, home).ok);
   }
+}
+
+// The reach bound is a necessary condition: no configuration within the limits
+// puts a link where the bound says it cannot be, also at the rim of the
+// workspace (every other sample stretched: joint 3 straight).
+TEST(RobotReachBound, NeverRejectsAPointAConfigurationReaches) {
+  auto m = RobotModel::load(default_robot_urdf());
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
+  for (const std::string& link : {m->camera_link(), m->grasp_link(), m->flange_link()}) {
+    const ReachBound& b = reach_bound(*m, link);
+    ASSERT_TRUE(b.valid) << link;
+    int rejected = 0;
+    for (int i = 0; i < 20000; ++i) {
+      JointVector q(m->dof());
+      for (double& v : q) v = angle(rng);
+      if (i % 2) q[2] = 0;       // the planar links in line
+      if (i % 4 == 1) q[3] = 0;  // and the wrist too: the arm stretched
+      if (!may_reach(*m, link, m->fk(q, link))) ++rejected;
+    }
+    EXPECT_EQ(rejected, 0) << link;
+  }
+}
+
+// Where it says no, IK fails: the refinement views of a grasp generator
+// (target-centred look-at poses at 0.3-0.5 m, 40-75 deg up, 12 azimuths), most
+// of them out of reach; it rejects most of the failures (each costs every IK
+// seed) and no pose the IK reaches.
+TEST(RobotReachBound, AgreesWithIkOnTargetCentredViews) {
+  auto m = RobotModel::load(default_robot_urdf());
+  const JointVector home{0, -0.6, 1.6, -1.0, 0, 0};
+  const Vec3 p(0.45, 0.1, 0.08);
+  int solved = 0, failed = 0, rejected = 0, wrong = 0;
+  for (const double dist : {0.3, 0.4, 0.5})
+    for (const double el : {75.0, 60.0, 40.0})
+      for (int a = 0; a < 12; ++a) {
+        const double az = 2 * std::numbers::pi * a / 12, e = el * std::numbers::pi / 180;
+        const Vec3 eye = p + dist * Vec3(std::cos(e) * std::cos(az), std::cos(e) * std::sin(az), std::sin(e));
+        const Pose T = camera_look_at(eye, p);
+        const bool ok = m->ik_camera(T, home).ok, may = may_reach(*m, m->camera_link(), T);
+        solved += ok;
+        failed += !ok;
+        rejected += !may;
+        wrong += ok && !may;
+      }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GT(solved, 0);
+  EXPECT_GE(rejected, failed * 3 / 4) << rejected << " of " << failed << " failures rejected";
+  std::cout << "reach bound: " << rejected << " of " << failed << " IK failures rejected, " << solved << " solved\n";
+}
+
+// It rejects points beyond the stretched arm, where IK fails too.
+TEST(RobotReachBound, RejectsPointsBeyondTheArmWhereIkFails) {
+  auto m = RobotModel::load(default_robot_urdf());
+  const JointVector home{0, -0.6, 1.6, -1.0, 0, 0};
+  int rejected = 0;
+  for (const Vec3& eye : {Vec3(1.1, 0, 0.2), Vec3(0, -1.0, 0.6), Vec3(-0.6, 0.6, 0.9), Vec3(0.2, 0.1, 1.3)}) {
+    const Pose T = camera_look_at(eye, Vec3(0.4, 0, 0));
+    EXPECT_FALSE(m->ik_camera(T, home).ok) << eye.transpose();
+    if (!may_reach(*m, m->camera_link(), T)) ++rejected;
+  }
+  EXPECT_EQ(rejected, 4);
+  EXPECT_TRUE(may_reach(*m, m->camera_link(), m->fk_camera(home)));
 }

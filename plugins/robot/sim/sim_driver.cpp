@@ -5,6 +5,7 @@
 #include <bcse/framework/data_dir.hpp>
 #include <bcse/roles/mapping.hpp>
 #include <bcse/robot/observation_pose.hpp>
+#include <bcse/robot/reach_bound.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -361,6 +362,9 @@ RgbdFrame SimRobotDriver::observe(Context&) {
 
 std::optional<JointVector> SimRobotDriver::reach_camera(const Pose& T_base_camera, const Map* map, Context&) {
   if (stopped_ || bad_pose(T_base_camera)) return std::nullopt;
+  // Beyond the arm's reach no seed converges (the most expensive IK failure: every
+  // seed runs out of iterations); the bound never refuses a reachable camera.
+  if (!robot::may_reach(*model_, model_->camera_link(), T_base_camera)) return std::nullopt;
   use_planning_scene(map);
   apply_allowances();
   // View generators ask this for many candidates, most of them out of reach or
