@@ -385,9 +385,17 @@ std::optional<JointVector> SimRobotDriver::reach_camera(const Pose& T_base_camer
     return false;
   };
   if (!model_->ik_camera(T_base_camera, arm_->joints(), goal).ok) return std::nullopt;
-  const auto r = arm_->plan_link_to(model_->camera_link(), T_base_camera);
+  auto r = arm_->plan_link_to(model_->camera_link(), T_base_camera);
   if (!r.ok) return std::nullopt;
-  return r.path.back();
+  const JointVector goal_q = r.path.back();
+  // A generator asks for the view it will request: move_camera runs this motion (planning is deterministic).
+  camera_plan_cache_ = CachedCameraPlan{camera_plan_key(T_base_camera, map), std::move(r)};
+  return goal_q;
+}
+
+SimRobotDriver::GraspPlanKey SimRobotDriver::camera_plan_key(const Pose& T_base_camera, const Map* map) const {
+  return {T_base_camera, checker_->gripper_value(), scene_, map, map ? map->revision() : 0, arm_->joints(),
+          swept_.size(), held_local_.has_value()};
 }
 
 namespace {
@@ -435,7 +443,15 @@ bcse::MotionResult SimRobotDriver::move_camera(const Pose& T_base_camera, const 
   if (const auto bad = bad_pose(T_base_camera)) return {false, "refused: " + *bad};
   use_planning_scene(map);
   apply_allowances();
-  const auto r = execute(arm_->plan_camera_to(T_base_camera), false);
+  std::optional<robot::MotionResult> plan;
+  if (camera_plan_cache_ && camera_plan_cache_->key == camera_plan_key(T_base_camera, map)) {
+    plan = std::move(camera_plan_cache_->plan);  // reach_camera planned exactly this
+    ++camera_plans_reused_;
+  } else {
+    plan = arm_->plan_camera_to(T_base_camera);
+  }
+  camera_plan_cache_.reset();
+  const auto r = execute(*plan, false);
   if (!r.ok) ctx.log(LogLevel::Info, "move_camera " + r.reason);
   return r;
 }

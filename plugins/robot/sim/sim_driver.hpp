@@ -45,6 +45,8 @@ class SimRobotDriver final : public RobotDriver {
   const robot::RobotModel& model() const { return *model_; }
   /// For tests: grasps whose motion was the plan check_grasp had found (not planned again).
   std::size_t grasp_plans_reused() const { return grasp_plans_reused_; }
+  /// Camera moves that ran the motion reach_camera planned instead of planning it again.
+  std::size_t camera_plans_reused() const { return camera_plans_reused_; }
 
  private:
   JointVector observation_configuration(const std::string& file);
@@ -84,6 +86,15 @@ class SimRobotDriver final : public RobotDriver {
   };
   std::optional<CachedGraspPlan> grasp_plan_cache_;
   std::size_t grasp_plans_reused_ = 0;
+  /// The last motion reach_camera planned (its key's width: the checker's gripper
+  /// value): move_camera to the same pose in the same state runs it.
+  struct CachedCameraPlan {
+    GraspPlanKey key;
+    robot::MotionResult plan;
+  };
+  GraspPlanKey camera_plan_key(const Pose& T_base_camera, const Map* map) const;
+  std::optional<CachedCameraPlan> camera_plan_cache_;
+  std::size_t camera_plans_reused_ = 0;
   /// The planning scene: the table, and the map's cells (less those in `ignore`).
   void use_planning_scene(const Map* map, const std::vector<OrientedBox3>& ignore = {});
   /// Planning-checker allowances: the arm's links through unknown map space

@@ -132,6 +132,7 @@ TEST(RobotSimDriver, ObservesFromTheArmAndMovesOnlyWhenSafe) {
   ASSERT_TRUE(d.reach_camera(side, nullptr, h.context()));
   const auto moved = d.move_camera(side, nullptr, h.context());
   ASSERT_TRUE(moved.ok) << moved.reason;
+  EXPECT_EQ(d.camera_plans_reused(), 1u);  // the motion reach_camera planned
   const RgbdFrame f1 = d.observe(h.context());
   EXPECT_LT(robot::position_distance(f1.T_base_camera, side), 1e-4);
   EXPECT_GT(f1.stamp, f0.stamp);
@@ -525,4 +526,31 @@ TEST(RobotSimDriver, GraspRunsThePlanItsCheckFoundUnlessTheStateChanged) {
   other.width = 0.079;
   EXPECT_TRUE(d.grasp(other, &map, h.context()).executed);
   EXPECT_EQ(d.grasp_plans_reused(), 1u);
+}
+
+// move_camera after reach_camera of the same pose runs the motion reach_camera
+// planned: the arm ends where a move planned afresh ends it; after the arm
+// moved, the pose is planned again.
+TEST(RobotSimDriver, CameraMoveRunsTheMotionReachCameraPlanned) {
+  auto h1 = make_driver();
+  auto h2 = make_driver();
+  auto& a = driver(h1);
+  auto& b = driver(h2);
+  Pose side = a.observe(h1.context()).T_base_camera;
+  side.translation() += Vec3(0.03, 0.08, 0.02);
+  ASSERT_TRUE(b.move_camera(side, nullptr, h2.context()).ok);
+  ASSERT_TRUE(a.reach_camera(side, nullptr, h1.context()));
+  ASSERT_TRUE(a.move_camera(side, nullptr, h1.context()).ok);
+  EXPECT_EQ(a.camera_plans_reused(), 1u);
+  EXPECT_EQ(b.camera_plans_reused(), 0u);
+  EXPECT_EQ(a.joints(h1.context()), b.joints(h2.context()));
+
+  Pose back = side;
+  back.translation() -= Vec3(0.0, 0.05, 0.0);
+  ASSERT_TRUE(a.reach_camera(back, nullptr, h1.context()));
+  JointVector q = a.joints(h1.context());
+  q.back() += 0.05;
+  ASSERT_TRUE(a.move_joints({q}, nullptr, h1.context()).ok);
+  ASSERT_TRUE(a.move_camera(back, nullptr, h1.context()).ok);
+  EXPECT_EQ(a.camera_plans_reused(), 1u) << "a plan from another start was run";
 }
