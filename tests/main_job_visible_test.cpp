@@ -15,9 +15,9 @@
 
 namespace fs = std::filesystem;
 
-// Label slow, about 1 minute on 2 cores. Measured 8 of 10 since the antipodal
-// generator ranks by where the fingers meet the surface (session 8): visible_1
-// q2 lifts the mug by its body, visible_3 q1 (p* off the handle) closes on air.
+// Label slow, about 1 minute on 2 cores. Measured 9 of 10 since resting bodies
+// sleep in Bullet (session 9): visible_1 q2 lifts the mug by its body; visible_3
+// q1, which closed on air before, lifts its handle.
 TEST(MainJob, VisibleSetGraspsTheTargetInAtLeastEightOfTenQueries) {
   const fs::path out = fs::temp_directory_path() / ("bcse-main-visible-" + std::to_string(getpid()));
   fs::remove_all(out);
