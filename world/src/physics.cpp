@@ -21,6 +21,10 @@ constexpr double kStep = 1.0 / 240.0;
 constexpr double kRestLinear = 0.004, kRestAngular = 0.05;
 constexpr int kRestSteps = 12;
 
+bool resting(const btRigidBody& b) {
+  return b.getLinearVelocity().length() <= kRestLinear && b.getAngularVelocity().length() <= kRestAngular;
+}
+
 btTransform to_bt(const Pose& T) {
   const Eigen::Quaterniond q(T.linear());
   return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()),
@@ -171,8 +175,7 @@ void PhysicsWorld::step(double dt) {
         im.calm[i] = 0;
         continue;
       }
-      const bool rest = b.getLinearVelocity().length() <= kRestLinear && b.getAngularVelocity().length() <= kRestAngular;
-      im.calm[i] = rest ? im.calm[i] + 1 : 0;
+      im.calm[i] = resting(b) ? im.calm[i] + 1 : 0;
       if (im.calm[i] >= kRestSteps) b.setActivationState(WANTS_DEACTIVATION);
     }
   }
@@ -183,7 +186,7 @@ bool PhysicsWorld::at_rest() const {
     if (!impl_->dynamic[i] || impl_->held[i]) continue;
     const btRigidBody& b = *impl_->bodies[i];
     if (!b.isActive()) continue;
-    if (b.getLinearVelocity().length() > kRestLinear || b.getAngularVelocity().length() > kRestAngular) return false;
+    if (!resting(b)) return false;
   }
   return true;
 }

@@ -183,10 +183,11 @@ struct GraspProbe {
     }
   }
 
-  /// One view's ideal depth and masks: finger points with a farther surface behind them
-  /// are seen free; target pixels between a finger and the grasp axis are its contacts.
-  void observe(const Pose& T_base_camera, const CameraIntrinsics& K, const world::RenderResult& r,
-               const world::TargetTruth& t) {
+  /// One view's ideal depth, and its target pixels as camera-frame points: finger points with
+  /// a farther surface behind them are seen free; target points between a finger and the grasp
+  /// axis are its contacts.
+  void observe(const Pose& T_base_camera, const CameraIntrinsics& K, const DepthImage& depth,
+               const std::vector<Vec3>& target_in_camera) {
     const Pose T_camera_base = T_base_camera.inverse();
     for (int f = 0; f < 2; ++f)
       for (std::size_t i = 0; i < points[f].size(); ++i) {
@@ -195,25 +196,19 @@ struct GraspProbe {
         if (c.z() < K.min_depth) continue;
         const auto uv = K.project(c);
         if (!uv || !K.contains(uv->x(), uv->y())) continue;
-        const float d = r.depth.data[static_cast<std::size_t>(uv->y()) * r.depth.width + static_cast<std::size_t>(uv->x())];
+        const float d = depth.data[static_cast<std::size_t>(uv->y()) * depth.width + static_cast<std::size_t>(uv->x())];
         if (d > 0 && d > c.z() + 0.005) seen[f][i] = 1;  // 0: no valid depth, nothing learned
       }
-
     const Pose T_grasp_camera = T_base_grasp.inverse() * T_base_camera;
-    const MaskImage& mask = t.part_id ? r.part : r.instance;
-    const std::uint16_t id = t.part_id ? t.part_id : t.instance_id;
-    for (int v = 0; v < r.depth.height; ++v)
-      for (int u = 0; u < r.depth.width; ++u) {
-        const std::size_t k = static_cast<std::size_t>(v) * r.depth.width + u;
-        if (mask.data[k] != id || r.depth.data[k] <= 0) continue;
-        const Vec3 g = T_grasp_camera * K.unproject(u + 0.5, v + 0.5, r.depth.data[k]);
-        // The target's outer centimetre on a finger's side: the surface that finger closes on
-        // (the candidates open 15 mm past the target's extent on each side).
-        if (std::abs(g.x()) > hx || g.z() < z0 || g.z() > z1 || std::abs(g.y()) > half_width ||
-            std::abs(g.y()) < half_width - 0.025)
-          continue;
-        ++contacts[g.y() >= 0 ? 0 : 1];
-      }
+    for (const Vec3& pc : target_in_camera) {
+      const Vec3 g = T_grasp_camera * pc;
+      // The target's outer centimetre on a finger's side: the surface that finger closes on
+      // (the candidates open 15 mm past the target's extent on each side).
+      if (std::abs(g.x()) > hx || g.z() < z0 || g.z() > z1 || std::abs(g.y()) > half_width ||
+          std::abs(g.y()) < half_width - 0.025)
+        continue;
+      ++contacts[g.y() >= 0 ? 0 : 1];
+    }
   }
 
   double share(int f) const {
@@ -314,7 +309,17 @@ SceneReach check_scene_reach(const std::filesystem::path& file, const ReachOptio
     }
     if (r.grasps_feasible == 0) r.problems.push_back("no feasible grasp of " + std::to_string(r.grasps_tried) + " (" + r.grasp_failure + ")");
     const auto observe = [&](const Pose& T, const world::RenderResult& view) {
-      for (auto& p : probes) p.observe(T, scene->intrinsics, view, t);
+      if (probes.empty()) return;
+      const CameraIntrinsics& K = scene->intrinsics;
+      const MaskImage& mask = t.part_id ? view.part : view.instance;
+      const std::uint16_t id = t.part_id ? t.part_id : t.instance_id;
+      std::vector<Vec3> target;  // the view's target pixels, unprojected once for every probe
+      for (int v = 0; v < view.depth.height; ++v)
+        for (int u = 0; u < view.depth.width; ++u) {
+          const std::size_t k = static_cast<std::size_t>(v) * view.depth.width + u;
+          if (mask.data[k] == id && view.depth.data[k] > 0) target.push_back(K.unproject(u + 0.5, v + 0.5, view.depth.data[k]));
+        }
+      for (auto& p : probes) p.observe(T, K, view.depth, target);
     };
     observe(out.T_observation, initial);
 
