@@ -16,6 +16,22 @@ namespace bcse::world {
 
 namespace {
 
+// Without native 16-wide kernels (a CPU without AVX-512) Embree traces a packet through
+// its ray-stream filter, which ignores the valid mask and skips only rays with
+// tnear > tfar; an inactive lane must therefore be a well-formed empty ray, never
+// uninitialised stack (Embree's assertion on non-finite rays aborts otherwise).
+void set_inactive(RTCRay16& r, int k) {
+  r.org_x[k] = r.org_y[k] = r.org_z[k] = 0.f;
+  r.dir_x[k] = r.dir_y[k] = 0.f;
+  r.dir_z[k] = 1.f;
+  r.tnear[k] = 1.f;
+  r.tfar[k] = 0.f;
+  r.time[k] = 0.f;
+  r.mask[k] = 0u;
+  r.id[k] = static_cast<unsigned>(k);
+  r.flags[k] = 0;
+}
+
 struct PartGeom {
   std::vector<Eigen::Vector3f> v;
   std::vector<Eigen::Vector3i> t;
@@ -162,7 +178,11 @@ struct Renderer::Impl {
 };
 
 Renderer::Renderer(const Scene& scene) : impl_(std::make_unique<Impl>()) {
-  impl_->device = rtcNewDevice(nullptr);
+  // Embree's kernels differ in their last bits from ISA to ISA (measured: SSE4.2, AVX, AVX2
+  // and AVX-512 give four different digests of the same frames), so the ISA is capped at
+  // AVX2, which every x86-64 machine of the last decade has: the same seed then renders the
+  // same bytes on every such machine (recorded runs and cached method answers depend on it).
+  impl_->device = rtcNewDevice("max_isa=avx2");
   if (!impl_->device) throw std::runtime_error("Embree: cannot create a device");
   impl_->top = rtcNewScene(impl_->device);
   rtcSetSceneFlags(impl_->top, RTC_SCENE_FLAG_ROBUST);
@@ -428,6 +448,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
           for (int k = 0; k < 16; ++k) {
             const int x = tx * 4 + (k & 3), y = ty * 4 + (k >> 2);
             sv[k] = 0;
+            set_inactive(sh, k);
             if (x >= W || y >= H) continue;
             const std::size_t i = static_cast<std::size_t>(y) * W + x;
             if (!pc.cast[i]) continue;
@@ -478,7 +499,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
           rh.ray.dir_y[k] = nz(d.y());
           rh.ray.dir_z[k] = nz(d.z());
           rh.ray.tnear[k] = 0.f;
-          rh.ray.tfar[k] = 100.f;
+          rh.ray.tfar[k] = valid[k] ? 100.f : -1.f;  // outside the image: empty (see set_inactive)
           rh.ray.time[k] = 0.f;
           rh.ray.mask[k] = 0xFFFFFFFFu;  // Debian's Embree has ray masks enabled
           rh.ray.id[k] = static_cast<unsigned>(k);
@@ -498,6 +519,7 @@ RenderResult Renderer::render(const Pose& T_base_camera, const CameraIntrinsics&
         int any_shadow = 0;
         for (int k = 0; k < 16; ++k) {
           svalid[k] = 0;
+          set_inactive(sh, k);
           if (!valid[k] || rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
           const RBody& b = im.bodies[rh.hit.instID[0][k]];
           const PartGeom& g = b.parts[rh.hit.geomID[k]];

@@ -46,5 +46,6 @@ TEST(RenderDigest, FramesOfTheDefaultSceneKeepTheirBytes) {
   }
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  EXPECT_STREQ(hex, "3d61b92f4bc92631");  // recorded before the SSE2 sensor model (same bytes since)
+  // Embree capped at AVX2 (renderer.cpp): 3d61b92f4bc92631 was AVX-512 kernels' digest of the same frames.
+  EXPECT_STREQ(hex, "583431e98481b3aa");
 }
