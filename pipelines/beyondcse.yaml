@@ -51,8 +51,6 @@ stages:
     params: {max_radius: 30}            # at the pixel: the lift looks further for its valid part
   belief:
     plugin: belief.event_prior
-  focus:                                # the grasp stage's focus on the unknown space around p*
-    plugin: belief.event_prior          # (grasp_target; the ablations keep it: one grasp stack)
   views:
     plugin: view_generator.belief_guided
   scorer:
@@ -179,38 +177,7 @@ subprograms:
                       - call: not_refined.get
                         out: {value: reason}
                 else:
-                  - if: may_refine            # the arm reaches none of the generator's target-centred views:
-                    then:                     # the search's own feasible views, on a belief focused at p*
-                      - call: tracks.at_point # (the unknown space around the target, which hides the
-                        in: {point: point}    # space the fingers need)
-                        out: {track: focus_track}
-                      - call: focus.init
-                        in: {track: focus_track}
-                        out: {belief: focus_belief}
-                      - call: views.generate
-                        in: {belief: focus_belief}
-                        out: {views: candidates}
-                      - if: none
-                        then:
-                          - set: {grasp_done: true}  # abstain: reason says why
-                        else:
-                          - call: scorer.score
-                            in: {views: candidates, belief: focus_belief, frame: frame}
-                          - call: robot.move_camera
-                            in: {view: best, map: map}
-                            out: {moved: refined, reason: move_reason}
-                          - if: refined
-                            then:
-                              - set: {views: views + 1}
-                              - call: robot.observe
-                              - call: mapping.integrate
-                                in: {frame: frame}
-                            else:
-                              - set: {grasp_done: true}
-                              - call: not_refined.get
-                                out: {value: reason}
-                    else:
-                      - set: {grasp_done: true}  # abstain: reason says why
+                  - set: {grasp_done: true}  # abstain: reason says why
 program:
   - set: {views: 0, collision: false, localized: false}
   - call: robot.history                 # video, initial

@@ -67,7 +67,7 @@ stages:
     params: {text: "abstain: the arm could not take the refinement view"}
 subprograms:
   grasp_target:                         # the method's grasp validation, associated inside the given box
-    in: {map: Map, point: Point3, frame: RgbdFrame, box: OrientedBox3, views: int, view_budget: int, min_gain: int}
+    in: {map: Map, point: Point3, frame: RgbdFrame, box: OrientedBox3, views: int, view_budget: int}
     out: {views: int, success: bool, reason: string, collision: bool}
     do:
       - set: {success: false, collision: false, grasp_done: false}
@@ -105,36 +105,7 @@ subprograms:
                       - call: not_refined.get
                         out: {value: reason}
                 else:
-                  - if: may_refine            # the arm reaches none of the generator's target-centred views:
-                    then:                     # the baseline's own next best view of the box, its stop rule kept
-                      - call: views.generate
-                        in: {box: box}
-                        out: {views: candidates}
-                      - if: none
-                        then:
-                          - set: {grasp_done: true}  # abstain: reason says why
-                        else:
-                          - call: scorer.score
-                            in: {views: candidates, frame: frame, box: box}
-                          - if: none or best_score < min_gain
-                            then:
-                              - set: {grasp_done: true}
-                            else:
-                              - call: robot.move_camera
-                                in: {view: best, map: map}
-                                out: {moved: refined, reason: move_reason}
-                              - if: refined
-                                then:
-                                  - set: {views: views + 1}
-                                  - call: robot.observe
-                                  - call: mapping.integrate
-                                    in: {frame: frame}
-                                else:
-                                  - set: {grasp_done: true}
-                                  - call: not_refined.get
-                                    out: {value: reason}
-                    else:
-                      - set: {grasp_done: true}  # abstain: reason says why
+                  - set: {grasp_done: true}  # abstain: reason says why
 
 program:
   - set: {views: 0, collision: false, localized: false}
@@ -169,7 +140,7 @@ program:
       - if: valid
         then:
           - run: grasp_target           # views, success, reason, collision
-            in: {point: point, frame: initial, box: true_box, views: views, view_budget: view_budget, min_gain: min_gain}
+            in: {point: point, frame: initial, box: true_box, views: views, view_budget: view_budget}
         else:
           - set: {success: false}
           - call: no_point.get
@@ -224,7 +195,7 @@ program:
                               - call: localization.check
                                 out: {inside: localized}
                               - run: grasp_target
-                                in: {point: point, frame: frame, box: true_box, views: views, view_budget: view_budget, min_gain: min_gain}
+                                in: {point: point, frame: frame, box: true_box, views: views, view_budget: view_budget}
                             else:                   # seen, but no depth at its pixel: the search goes on,
                               - call: no_point.get  # as the method's does
                                 out: {value: reason}

@@ -106,10 +106,6 @@ StageSpec Tracks::spec() {
                      param_int("min_points", 1, 1, 100000, "fewest lifted samples for a valid event track")},
           .ops = {{"none", "an empty event track (the target was never seen: a uniform prior)",
                    {out_port("track", "Track3D", "the empty track"), out_port("valid", "bool", "false")}},
-                  {"at_point", "a point -> a one-sample track (p* as the target's last known position: the "
-                               "grasp stage's focus for views around a seen target)",
-                   {in_port("point", "Point3", "point in the base frame"),
-                    out_port("track", "Track3D", "the one-sample track")}},
                   {"query", "pixel -> a one-point query list",
                    {in_port("pixel", "Pixel", "pixel"), out_port("queries", "PixelList", "the pixel as a query list")}},
                   {"at_end", "whether the first track is seen in the last frame",
@@ -142,10 +138,6 @@ void Tracks::run(std::string_view op, Io& io, Context&) {
   }
   if (op == "query") {
     io.out("queries", PixelList{io.in<Pixel>("pixel")});
-    return;
-  }
-  if (op == "at_point") {
-    io.out("track", Track3D{{io.in<Vec3>("point")}, {0.0}});
     return;
   }
   const PixelTracks& t = io.in<PixelTracks>("tracks");

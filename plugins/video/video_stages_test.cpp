@@ -80,12 +80,3 @@ TEST(VideoTracks, LiftsVisibleSamplesWithValidDepthIntoTheBaseFrame) {
   auto strict = StageHarness::of<video_stages::Tracks>({{"min_points", "3"}});
   EXPECT_FALSE(strict.run("lift", {{"tracks", Value::make(t)}, {"video", Value::make(v)}}).at("valid").as<bool>());
 }
-
-TEST(VideoTracks, APointIsAOneSampleTrackWithoutPath) {
-  // belief.event_prior reads one sample as a zero-length path: Sigma_e = delta_0^2 I about it.
-  auto h = StageHarness::of<video_stages::Tracks>();
-  const Track3D P = h.run("at_point", {{"point", Value::make(Vec3(0.4, -0.1, 0.05))}}).at("track").as<Track3D>();
-  ASSERT_EQ(P.points.size(), 1u);
-  ASSERT_EQ(P.stamps.size(), 1u);
-  EXPECT_EQ(P.points[0], Vec3(0.4, -0.1, 0.05));
-}
