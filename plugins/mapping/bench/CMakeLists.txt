@@ -23,6 +23,11 @@ if(NOT EXISTS ${data} AND EXISTS ${PROJECT_SOURCE_DIR}/../../shared)
   set(data ${PROJECT_SOURCE_DIR}/../../shared)
 endif()
 target_compile_definitions(bench_mapping PRIVATE BCSE_SHARED_DIR="${data}")
+# Byte check of render_depth against the images of another build (tsdf_render_compare.cpp).
+add_executable(tsdf_render_compare tsdf_render_compare.cpp ../common/seven_scenes.cpp ${tsdf}/tsdf_map.cpp
+  ${tsdf}/tsdf_volume.cpp ${tsdf}/tsdf_render.cpp ${tsdf}/tsdf_walk.cpp ${tsdf}/tsdf_integrate.cpp)
+target_link_libraries(tsdf_render_compare PRIVATE bcse_core bcse_world TBB::tbb)
+target_compile_definitions(tsdf_render_compare PRIVATE BCSE_SHARED_DIR="${data}")
 if(octomap_FOUND)
   target_include_directories(bench_mapping SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
   target_link_libraries(bench_mapping PRIVATE ${OCTOMAP_LIBRARIES})
