@@ -4,6 +4,8 @@
 // writes the images (`write DIR`, from the build to compare against) or compares
 // them byte for byte (`check DIR`), printing the FNV-1a hash of each image and, where
 // pixels differ, how many and by how much (median and max |difference|).
+// `time N` instead renders frame 25 N times on one thread and prints the minimum and
+// median thread CPU time per image: steadier than the benchmark's on a loaded machine.
 #include "../common/seven_scenes.hpp"
 #include "../tsdf/tsdf_map.hpp"
 
@@ -11,7 +13,11 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <tbb/global_control.h>
+
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -27,14 +33,20 @@ std::uint64_t fnv1a(const std::vector<float>& d) {
   for (std::size_t i = 0; i < d.size() * sizeof(float); ++i) h = (h ^ p[i]) * 1099511628211ull;
   return h;
 }
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * double(ts.tv_sec) + 1e-6 * double(ts.tv_nsec);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3 || (std::string(argv[1]) != "write" && std::string(argv[1]) != "check")) {
-    std::fprintf(stderr, "usage: %s write|check DIR\n", argv[0]);
+  const std::string mode = argc == 3 ? argv[1] : "";
+  if (mode != "write" && mode != "check" && mode != "time") {
+    std::fprintf(stderr, "usage: %s write|check DIR | time N\n", argv[0]);
     return 2;
   }
-  const bool write = std::string(argv[1]) == "write";
+  const bool write = mode == "write";
   const std::filesystem::path dir = argv[2];
   const auto frames = load_seven_scenes(std::filesystem::path(BCSE_SHARED_DIR) / "data/rgbd-7scenes-50");
   TsdfConfig c;
@@ -55,6 +67,22 @@ int main(int argc, char** argv) {
   turned.linear() = turned.linear() * Eigen::AngleAxisd(0.5, Vec3(0.3, 1, 0.2).normalized()).toRotationMatrix();
   poses.emplace_back("turned", turned);
 
+  if (mode == "time") {
+    const tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    for (const bool fast : {true, false}) {
+      std::vector<double> ms;
+      for (int r = 0; r < std::max(1, std::atoi(argv[2])); ++r) {
+        const double t0 = thread_cpu_ms();
+        const DepthImage d = fast ? map.render_depth(frames[0].intrinsics, poses[1].second)
+                                  : map.volume().render_depth_reference(frames[0].intrinsics, poses[1].second);
+        ms.push_back(thread_cpu_ms() - t0);
+      }
+      std::sort(ms.begin(), ms.end());
+      std::printf("%s walk, frame 25: min %.1f ms, median %.1f ms CPU per image (one thread, %zu renders)\n",
+                  fast ? "fast " : "plain", ms.front(), ms[ms.size() / 2], ms.size());
+    }
+    return 0;
+  }
   if (write) std::filesystem::create_directories(dir);
   int bad = 0;
   for (const auto& [name, T] : poses)
