@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 
@@ -79,6 +80,24 @@ TEST(TsdfShared, RayCastDepthMatchesTheSensorWithinOneCentimetre) {
     const double median = err[err.size() / 2];
     std::printf("frame %zu: %zu of %zu valid pixels hit, median error %.2f mm\n", idx, err.size(), valid, 1e3 * median);
     EXPECT_LT(median, 0.01) << "frame " << idx;
+  }
+}
+
+// The bytes of render_depth on frames 0, 25 and 49, pinned: the view scorer and the
+// grasp sampler read these depths, so a change of any pixel changes run records.
+// Recorded from main at ca532f6 (x86-64, no FMA contraction); a speed-up of the walk
+// must keep them, `tsdf_render_compare` (bench) says which pixels moved and by how much.
+TEST(TsdfShared, RenderedDepthBytesArePinned) {
+  BCSE_REQUIRE_SHARED(kData);
+  const auto& f = fused();
+  const std::pair<std::size_t, std::uint64_t> pinned[] = {
+      {0, 0x42533c6b38f67485ull}, {25, 0x6ed10a54e86dc932ull}, {49, 0x140878b5a6b1249eull}};
+  for (const auto& [idx, hash] : pinned) {
+    const DepthImage d = f.map->render_depth(f.frames[idx].intrinsics, f.frames[idx].T_base_camera);
+    std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the image's bytes
+    const auto* p = reinterpret_cast<const unsigned char*>(d.data.data());
+    for (std::size_t i = 0; i < d.data.size() * sizeof(float); ++i) h = (h ^ p[i]) * 1099511628211ull;
+    EXPECT_EQ(h, hash) << "frame " << idx;
   }
 }
 
