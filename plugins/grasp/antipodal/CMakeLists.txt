@@ -9,9 +9,11 @@ if(NOT PCL_FOUND)
   message(STATUS "plugins/grasp/antipodal: skipped (libpcl-dev not found; tools/deps.sh installs it)")
   return()
 endif()
+# TBB: the sampler checks its poses in parallel (verdicts merged in order).
+find_package(TBB REQUIRED)
 bcse_add_plugin(bcse_grasp_antipodal
   SOURCES plugin.cpp antipodal.cpp fine_map.cpp sampler.cpp search_map_clearance.cpp picture.cpp
-  LIBRARIES bcse_robot)
+  LIBRARIES bcse_robot TBB::tbb)
 # PCL's headers and libraries only for the file that uses them.
 # (as system headers, and never /usr/include itself, which would break #include_next).
 set(pcl_flags)
@@ -29,6 +31,12 @@ if(BCSE_BUILD_TESTS)
     BCSE_GRASP_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/test_scenes"
     BCSE_SIM_MODULE="$<TARGET_FILE:bcse_robot_sim>" BCSE_TSDF_MODULE="$<TARGET_FILE:bcse_mapping_tsdf>")
   add_dependencies(grasp_antipodal_test bcse_robot_sim bcse_mapping_tsdf)
+  # The clearance checks against their point-by-point form (one view: not slow).
+  bcse_add_plugin_test(grasp_antipodal_clearance_test PLUGIN bcse_grasp_antipodal SOURCES clearance_test.cpp)
+  target_compile_definitions(grasp_antipodal_clearance_test PRIVATE
+    BCSE_GRASP_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/test_scenes"
+    BCSE_SIM_MODULE="$<TARGET_FILE:bcse_robot_sim>" BCSE_TSDF_MODULE="$<TARGET_FILE:bcse_mapping_tsdf>")
+  add_dependencies(grasp_antipodal_clearance_test bcse_robot_sim bcse_mapping_tsdf)
 endif()
 if(BCSE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -191,25 +191,29 @@ TEST(SearchMapClearance, ACellCubeBlocksWithinThePaddingUnlessBetweenTheFingers)
   m.blocking.assign(m.lattice.size(), 0);
   m.blocking[std::size_t(m.lattice.index(10, 10, 10))] = 1;  // cube [0.10, 0.11]^3
   m.padding = 0.005;
-  OrientedBox3 b;
-  b.extents = Vec3::Constant(0.01);
-  b.center = Vec3(0.105, 0.105, 0.11 + 0.005 + 0.004);  // 4 mm above the cube's top face
-  EXPECT_TRUE(m.box_blocked(b, nullptr));
-  b.center.z() = 0.11 + 0.005 + 0.006;  // 6 mm above: clear of the 5 mm padding
-  EXPECT_FALSE(m.box_blocked(b, nullptr));
-  b.center.z() = 0.105;  // inside the cube, but the cell's centre is in the ignored region
-  OrientedBox3 ignore;
-  ignore.center = m.lattice.center(10, 10, 10);
-  ignore.extents = Vec3::Constant(0.002);
-  EXPECT_FALSE(m.box_blocked(b, &ignore));
-  EXPECT_TRUE(m.box_blocked(b, nullptr));
-  // A box turned 45 deg about z, its vertical edge facing the cube's face: 3 mm
-  // off, blocked; 9 mm off, clear (growing the box by the padding errs on
-  // refusing only near its edges and corners).
-  b.rotation = Eigen::AngleAxisd(std::numbers::pi / 4, Vec3::UnitZ()).toRotationMatrix();
-  const double edge = 0.005 * std::sqrt(2.0);  // centre to edge
-  b.center = Vec3(0.11 + edge + 0.003, 0.105, 0.105);
-  EXPECT_TRUE(m.box_blocked(b, nullptr));
-  b.center.x() = 0.11 + edge + 0.009;
-  EXPECT_FALSE(m.box_blocked(b, nullptr));
+  for (const bool indexed : {false, true}) {  // every cell visited, then the rows' index
+    SCOPED_TRACE(indexed ? "rows indexed" : "every cell");
+    if (indexed) m.index_rows();
+    OrientedBox3 b;
+    b.extents = Vec3::Constant(0.01);
+    b.center = Vec3(0.105, 0.105, 0.11 + 0.005 + 0.004);  // 4 mm above the cube's top face
+    EXPECT_TRUE(m.box_blocked(b, nullptr));
+    b.center.z() = 0.11 + 0.005 + 0.006;  // 6 mm above: clear of the 5 mm padding
+    EXPECT_FALSE(m.box_blocked(b, nullptr));
+    b.center.z() = 0.105;  // inside the cube, but the cell's centre is in the ignored region
+    OrientedBox3 ignore;
+    ignore.center = m.lattice.center(10, 10, 10);
+    ignore.extents = Vec3::Constant(0.002);
+    EXPECT_FALSE(m.box_blocked(b, &ignore));
+    EXPECT_TRUE(m.box_blocked(b, nullptr));
+    // A box turned 45 deg about z, its vertical edge facing the cube's face: 3 mm
+    // off, blocked; 9 mm off, clear (growing the box by the padding errs on
+    // refusing only near its edges and corners).
+    b.rotation = Eigen::AngleAxisd(std::numbers::pi / 4, Vec3::UnitZ()).toRotationMatrix();
+    const double edge = 0.005 * std::sqrt(2.0);  // centre to edge
+    b.center = Vec3(0.11 + edge + 0.003, 0.105, 0.105);
+    EXPECT_TRUE(m.box_blocked(b, nullptr));
+    b.center.x() = 0.11 + edge + 0.009;
+    EXPECT_FALSE(m.box_blocked(b, nullptr));
+  }
 }

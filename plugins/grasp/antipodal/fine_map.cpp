@@ -12,6 +12,22 @@ FineMap::FineMap(const Vec3& centre, double size, double voxel, double truncatio
   lattice_.origin = centre - Vec3::Constant(0.5 * n * voxel);
   sdf_.assign(lattice_.size(), 0.f);
   weight_.assign(lattice_.size(), 0.f);
+  index_bricks();
+}
+
+void FineMap::index_bricks() {
+  bricks_x_ = (lattice_.nx + kBrick - 1) / kBrick;
+  bricks_y_ = (lattice_.ny + kBrick - 1) / kBrick;
+  bricks_z_ = (lattice_.nz + kBrick - 1) / kBrick;
+  hot_.assign(std::size_t(bricks_x_) * std::size_t(bricks_y_) * std::size_t(bricks_z_), 0);
+  for (int z = 0; z < lattice_.nz; ++z)
+    for (int y = 0; y < lattice_.ny; ++y)
+      for (int x = 0; x < lattice_.nx; ++x) {
+        const auto i = static_cast<std::size_t>(lattice_.index(x, y, z));
+        if (weight_[i] > 0 && sdf_[i] <= 0)
+          hot_[(std::size_t(z / kBrick) * std::size_t(bricks_y_) + std::size_t(y / kBrick)) * std::size_t(bricks_x_) +
+               std::size_t(x / kBrick)] = 1;
+      }
 }
 
 void FineMap::integrate(const RgbdFrame& f) {
@@ -41,6 +57,7 @@ void FineMap::integrate(const RgbdFrame& f) {
       }
     }
   ++frames_;
+  index_bricks();
 }
 
 std::optional<double> FineMap::sdf(const Vec3& p) const {
@@ -67,9 +84,8 @@ std::optional<double> FineMap::sdf_smooth(const Vec3& p) const {
 }
 
 Cell FineMap::state(const Vec3& p) const {
-  const auto s = sdf(p);
-  if (!s) return Cell::Unknown;
-  return *s < lattice_.voxel ? Cell::Occupied : Cell::Free;
+  const auto i = lattice_.locate(p);
+  return i ? state_at(static_cast<std::size_t>(*i)) : Cell::Unknown;
 }
 
 DepthImage FineMap::render_depth(const CameraIntrinsics& k, const Pose& T) const {
@@ -91,9 +107,40 @@ DepthImage FineMap::render_depth(const CameraIntrinsics& k, const Pose& T) const
         t0 = std::max(t0, ta);
         t1 = std::min(t1, tb);
       }
+      // The march at t = t0, t0 + step, ...: the first observed sign change from
+      // positive to <= 0. A sample in a brick with no voxel at or behind a
+      // surface cannot be that change's second sample, so such samples are
+      // passed over (the same additions to t) and their values read only when
+      // the next sample needs its predecessor's.
+      const double per_sample = step / lattice_.voxel;  // voxels per sample along the ray
       std::optional<double> prev;
+      bool prev_unread = false;  // prev is the sample at t_prev, not read yet
       double t_prev = t0;
       for (double t = t0; t <= t1; t += step) {
+        const Vec3 g = (o + t * d - lattice_.origin) / lattice_.voxel;  // as lattice_.locate
+        const double fx = std::floor(g.x()), fy = std::floor(g.y()), fz = std::floor(g.z());
+        const bool inside = fx >= 0 && fy >= 0 && fz >= 0 && fx < lattice_.nx && fy < lattice_.ny && fz < lattice_.nz;
+        const int bx = inside ? int(fx) / kBrick : 0, by = inside ? int(fy) / kBrick : 0, bz = inside ? int(fz) / kBrick : 0;
+        if (inside && !hot_[(std::size_t(bz) * std::size_t(bricks_y_) + std::size_t(by)) * std::size_t(bricks_x_) + std::size_t(bx)]) {
+          // Samples certainly still in this brick are passed over too: n samples
+          // reach its nearest face less a margin far above any rounding, one spare.
+          constexpr double kMargin = 1e-9;  // voxels
+          double n = 1e9;
+          for (int a = 0; a < 3; ++a) {
+            const double v = d[a] * per_sample, lo = double((a == 0 ? bx : a == 1 ? by : bz) * kBrick);
+            if (v > 0) n = std::min(n, (lo + kBrick - g[a] - kMargin) / v);
+            if (v < 0) n = std::min(n, (g[a] - lo - kMargin) / -v);
+          }
+          prev_unread = true;
+          t_prev = t;
+          for (int k = int(std::floor(n)) - 1; k > 0 && t + step <= t1; --k) {
+            t += step;
+            t_prev = t;
+          }
+          continue;
+        }
+        if (prev_unread) prev = sdf(o + t_prev * d);
+        prev_unread = false;
         const auto s = sdf(o + t * d);
         if (s && prev && *prev > 0 && *s <= 0) {
           const double tz = t_prev + step * (*prev / (*prev - *s));

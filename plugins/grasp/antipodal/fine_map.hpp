@@ -28,14 +28,29 @@ class FineMap {
   /// Occupied: observed within one voxel of the surface or behind it; Free: observed
   /// farther; Unknown: never observed (or outside the cube).
   Cell state(const Vec3& p) const;
+  /// state() of every point in voxel i (a linear lattice index): one look-up
+  /// for callers that located the voxel themselves.
+  Cell state_at(std::size_t i) const {
+    if (weight_[i] <= 0) return Cell::Unknown;
+    return sdf_[i] < lattice_.voxel ? Cell::Occupied : Cell::Free;
+  }
   /// Depth image of the zero crossing seen from a camera pose (0 where no surface).
   DepthImage render_depth(const CameraIntrinsics& k, const Pose& T_base_camera) const;
 
  private:
+  /// Fills hot_ (integrate() does).
+  void index_bricks();
+
   VoxelLattice lattice_;
   double truncation_;
   std::vector<float> sdf_, weight_;
   int frames_ = 0;
+  /// Per kBrick^3 brick of voxels: whether one is observed at or behind a surface
+  /// (sdf <= 0). Only there can a ray's march find its zero crossing, so
+  /// render_depth steps through the other bricks without looking at their voxels.
+  static constexpr int kBrick = 4;
+  int bricks_x_ = 0, bricks_y_ = 0, bricks_z_ = 0;
+  std::vector<char> hot_;
 };
 
 }  // namespace bcse::grasp

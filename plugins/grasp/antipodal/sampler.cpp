@@ -11,6 +11,9 @@
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/extract_clusters.h>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
 #include <map>
@@ -55,10 +58,11 @@ enum Label : std::uint8_t { Plane, TargetObject, Other };
 }  // namespace
 
 Cell LocalGeometry::state(const Vec3& p) const {
-  if (fine && fine->contains(p)) {
-    const Cell c = fine->state(p);
-    if (c != Cell::Unknown) return c;
-  }
+  if (fine)
+    if (const auto i = fine->lattice().locate(p)) {
+      const Cell c = fine->state_at(static_cast<std::size_t>(*i));
+      if (c != Cell::Unknown) return c;
+    }
   return map.state(p);
 }
 
@@ -71,7 +75,14 @@ std::optional<double> LocalGeometry::sdf(const Vec3& p) const {
 }
 
 bool LocalGeometry::blocks(const Vec3& p) const {
-  const Cell c = state(p);
+  // The fine map's observed cells answer alone (the policy: occupied always
+  // blocks, free never), one look-up; the rest falls to the search map.
+  if (fine)
+    if (const auto i = fine->lattice().locate(p)) {
+      const Cell c = fine->state_at(static_cast<std::size_t>(*i));
+      if (c != Cell::Unknown) return c == Cell::Occupied;
+    }
+  const Cell c = map.state(p);
   if (c == Cell::Unknown && !resting.empty()) {
     const auto i = rest_lattice.locate(p);
     if (i && !resting[static_cast<std::size_t>(*i)]) return false;  // nothing resting can reach it
@@ -79,36 +90,63 @@ bool LocalGeometry::blocks(const Vec3& p) const {
   return policy.blocks(c, p, BodyKind::Gripper);
 }
 
-bool gripper_clear(const LocalGeometry& geo, const GripperGeometry& gr, const Grasp& g, double* clearance, std::string* why) {
-  const Pose& T = g.T_base_grasp;
-  double min_sdf = 0.01;
-  const auto box_clear = [&](const Pose& T_box, const Vec3& size, double spacing, bool measure) {
-    const Eigen::Vector3i n = (size / spacing).array().ceil().cast<int>().max(1).matrix();
-    for (int i = 0; i <= n.x(); ++i)
-      for (int j = 0; j <= n.y(); ++j)
-        for (int k = 0; k <= n.z(); ++k) {
-          const Vec3 l(size.x() * (double(i) / n.x() - 0.5), size.y() * (double(j) / n.y() - 0.5),
-                       size.z() * (double(k) / n.z() - 0.5));
-          const Vec3 p = T_box * l;
-          if (geo.blocks(p)) {
-            if (why) *why = (geo.state(p) == Cell::Occupied ? "occupied" : "unknown") +
-                            std::string(geo.fine && geo.fine->contains(p) && geo.fine->state(p) != Cell::Unknown ? " (fine)" : " (map)") +
-                            (measure ? " finger" : " palm");
-            return false;
-          }
-          if (measure)
-            if (auto s = geo.sdf(p)) min_sdf = std::min(min_sdf, std::max(0.0, *s));
-        }
-    return true;
-  };
-  for (const double side : {-1.0, 1.0}) {
-    Pose F = T;
-    F.translation() = T * Vec3(0, side * (0.5 * g.width + 0.5 * gr.finger_size.y()), gr.finger_centre_z);
-    if (!box_clear(F, gr.finger_size, 0.004, true)) return false;
-  }
-  if (!box_clear(T * gr.T_grasp_palm, gr.palm_size, 0.008, false)) return false;
-  if (clearance) *clearance = min_sdf / 0.01;
+namespace {
+
+// Calls f(p) on a box's sample points (a lattice of at most `spacing`, faces
+// included, in x, y, z order) until it returns false; whether it never did.
+template <class F>
+bool each_point(const Pose& T_box, const Vec3& size, double spacing, F&& f) {
+  const Eigen::Vector3i n = (size / spacing).array().ceil().cast<int>().max(1).matrix();
+  for (int i = 0; i <= n.x(); ++i)
+    for (int j = 0; j <= n.y(); ++j)
+      for (int k = 0; k <= n.z(); ++k) {
+        const Vec3 l(size.x() * (double(i) / n.x() - 0.5), size.y() * (double(j) / n.y() - 0.5),
+                     size.z() * (double(k) / n.z() - 0.5));
+        if (!f(T_box * l)) return false;
+      }
   return true;
+}
+
+// The fingers' boxes at g, open to g.width (left, then right).
+std::array<Pose, 2> finger_poses(const GripperGeometry& gr, const Grasp& g) {
+  const Pose& T = g.T_base_grasp;
+  std::array<Pose, 2> out{T, T};
+  for (int s = 0; s < 2; ++s) {
+    const double side = s ? 1.0 : -1.0;
+    out[std::size_t(s)].translation() = T * Vec3(0, side * (0.5 * g.width + 0.5 * gr.finger_size.y()), gr.finger_centre_z);
+  }
+  return out;
+}
+
+}  // namespace
+
+bool gripper_clear(const LocalGeometry& geo, const GripperGeometry& gr, const Grasp& g, double* clearance, std::string* why) {
+  // Every sample point against the maps, the fingers' then the palm's (the
+  // first blocking one names the reason); only a clear pose is measured.
+  const auto clear = [&](const Pose& T_box, const Vec3& size, double spacing, bool finger) {
+    return each_point(T_box, size, spacing, [&](const Vec3& p) {
+      if (!geo.blocks(p)) return true;
+      if (why) *why = (geo.state(p) == Cell::Occupied ? "occupied" : "unknown") +
+                      std::string(geo.fine && geo.fine->contains(p) && geo.fine->state(p) != Cell::Unknown ? " (fine)" : " (map)") +
+                      (finger ? " finger" : " palm");
+      return false;
+    });
+  };
+  for (const Pose& F : finger_poses(gr, g))
+    if (!clear(F, gr.finger_size, 0.004, true)) return false;
+  if (!clear(g.T_base_grasp * gr.T_grasp_palm, gr.palm_size, 0.008, false)) return false;
+  if (clearance) *clearance = finger_clearance(geo, gr, g);
+  return true;
+}
+
+double finger_clearance(const LocalGeometry& geo, const GripperGeometry& gr, const Grasp& g) {
+  double min_sdf = 0.01;
+  for (const Pose& F : finger_poses(gr, g))
+    each_point(F, gr.finger_size, 0.004, [&](const Vec3& p) {
+      if (auto s = geo.sdf(p)) min_sdf = std::min(min_sdf, std::max(0.0, *s));
+      return true;
+    });
+  return min_sdf / 0.01;
 }
 
 SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const OrientedBox3* box,
@@ -309,14 +347,20 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
   const double step = geo.fine ? geo.fine->lattice().voxel / 3 : geo.map.voxel_size() / 3;
   const double max_span = gr.max_opening - 2 * 0.004;
   Rng rng{seed};
-  std::vector<Candidate> pool;
   // Checks and scores one pose: target support under each finger, a target point
   // and no neighbour between the fingers, fingers and palm clear of the local map
   // and of the search map as the driver sees it (its cells reach farther than
   // the local map's). A blocked pose is opened wider, up to the stroke, then
   // backed off along its approach, up to `max_retreat`, while the support
-  // holds: the first clear variant is kept.
-  const auto consider = [&](Grasp g, double span, const std::vector<int>& near, int view, double weight) {
+  // holds: the first clear variant is kept. Reads only, so the poses are
+  // checked in parallel and their verdicts counted in the order they were made.
+  struct Verdict {
+    enum Kind : std::uint8_t { Kept, Neighbour, Support, Collision } kind = Kept;
+    bool adjusted = false;
+    std::string blocked_by;  ///< Collision: what blocked its first variant
+    Candidate cand;
+  };
+  const auto consider = [&](Grasp g, double span, const std::vector<int>& near, int view, double weight) -> Verdict {
     const Vec3 centre = g.T_base_grasp * Vec3(0, 0, gr.finger_centre_z);
     const auto between = [&](const Vec3& l, double width) {
       return std::abs(l.x()) <= 0.5 * gr.finger_size.x() && std::abs(l.y()) <= 0.5 * width &&
@@ -349,10 +393,7 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
       }
       return !near_target || std::min(left, right) < o.min_support ? 2 : 0;
     };
-    if (const int a = associate(g.width, 0)) {
-      ++(a == 1 ? out.rejected_neighbour : out.rejected_support);
-      return;
-    }
+    if (const int a = associate(g.width, 0)) return {a == 1 ? Verdict::Neighbour : Verdict::Support, false, {}, {}};
     Candidate cand;
     cand.view = view;
     std::string why;
@@ -364,8 +405,8 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
       g.T_base_grasp.translation() -= retreat * asked.T_base_grasp.linear().col(2);
       while (true) {
         std::string blocked;
-        if (gripper_clear(geo, gr, g, &cand.clearance, &blocked) &&
-            (!geo.search || geo.search->gripper_clear(gr, g, &blocked))) {
+        if (gripper_clear(geo, gr, g, nullptr, &blocked) && (!geo.search || geo.search->gripper_clear(gr, g, &blocked))) {
+          cand.clearance = finger_clearance(geo, gr, g);  // measured on the kept variant only
           clear = true;
           break;
         }
@@ -375,13 +416,10 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
         g.width = wider;
       }
     }
-    if (!clear) {
-      ++out.rejected_collision;
-      ++out.blocked_by[why];
-      return;
-    }
+    if (!clear) return {Verdict::Collision, false, why, {}};
     associate(g.width, (g.T_base_grasp.translation() - asked.T_base_grasp.translation()).norm());
-    if (g.width > asked.width || !g.T_base_grasp.translation().isApprox(asked.T_base_grasp.translation())) ++out.adjusted;
+    const bool adjusted =
+        g.width > asked.width || !g.T_base_grasp.translation().isApprox(asked.T_base_grasp.translation());
     const Vec3 z = g.T_base_grasp.linear().col(2);
     cand.support = std::min(left, right);
     cand.approach = std::clamp(-z.z(), 0.0, 1.0);
@@ -400,8 +438,18 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
     g.score = weight * (0.25 * std::min(1.0, cand.support / 40.0) + 0.125 * cand.clearance + 0.125 * cand.approach) +
               0.5 * cand.proximity;
     cand.grasp = g;
-    pool.push_back(cand);
+    return {Verdict::Kept, adjusted, {}, cand};
   };
+  // The poses to check, in the order they are made; each names its neighbourhood.
+  struct Pending {
+    Grasp g;
+    double span;
+    std::size_t near;  ///< in `nears`
+    int view;
+    double weight;
+  };
+  std::vector<std::vector<int>> nears;
+  std::vector<Pending> pending;
   std::vector<int> idx;
   std::vector<float> dist;
   for (int v = 0; v < o.virtual_views; ++v) {
@@ -470,6 +518,7 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
         std::vector<int> near;
         std::vector<float> near_d2;
         tree.radiusSearch(qc, 0.5 * ext.norm() + std::abs(gr.finger_centre_z) + 0.012, near, near_d2);
+        nears.push_back(std::move(near));
         for (int r = 0; r < o.approaches; ++r) {
           const double th = 2 * std::numbers::pi * r / o.approaches;
           const Vec3 z = std::cos(th) * e1 + std::sin(th) * e2;
@@ -481,7 +530,7 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
             g.T_base_grasp.linear().col(1) = y;
             g.T_base_grasp.linear().col(2) = z;
             g.T_base_grasp.translation() = c + depth * z;
-            consider(g, span, near, v, 1.0);
+            pending.push_back({g, span, nears.size() - 1, v, 1.0});
           }
         }
       }
@@ -498,6 +547,7 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
     pcl::PointNormal qc;
     qc.x = float(p_star.x()), qc.y = float(p_star.y()), qc.z = float(p_star.z());
     tree.radiusSearch(qc, 0.5 * Vec3(gr.finger_size.x(), gr.max_opening, gr.finger_size.z()).norm() + 0.04, near, d2);
+    nears.push_back(near);
     const double tip = gr.finger_centre_z + 0.5 * gr.finger_size.z();  // fingertips beyond the grasp origin
     // Closing directions: `approaches` evenly over a half turn, and the two most
     // common horizontal normal directions of the target's observed side faces
@@ -573,10 +623,30 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
         Vec3 c = p_star + 0.5 * (lo + hi) * y;
         c.z() = zc;
         g.T_base_grasp.translation() = c;
-        consider(g, hi - lo, near, 0, 0.8);
+        pending.push_back({g, hi - lo, nears.size() - 1, 0, 0.8});
       }
     }
   }
+  std::vector<Verdict> verdicts(pending.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pending.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const Pending& q = pending[i];
+      verdicts[i] = consider(q.g, q.span, nears[q.near], q.view, q.weight);
+    }
+  });
+  std::vector<Candidate> pool;
+  for (Verdict& v : verdicts) switch (v.kind) {
+      case Verdict::Neighbour: ++out.rejected_neighbour; break;
+      case Verdict::Support: ++out.rejected_support; break;
+      case Verdict::Collision:
+        ++out.rejected_collision;
+        ++out.blocked_by[v.blocked_by];
+        break;
+      case Verdict::Kept:
+        out.adjusted += v.adjusted;
+        pool.push_back(std::move(v.cand));
+        break;
+    }
   out.pooled_candidates = int(pool.size());
 
   // 5. Non-maximum suppression on pose (a half turn about the approach is the same grasp).

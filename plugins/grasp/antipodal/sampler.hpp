@@ -104,8 +104,12 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
                            const GripperGeometry& gripper, const SamplerOptions& o, std::uint64_t seed,
                            const std::function<bool(const SampleResult&)>& surface_only = {});
 
-/// Whether the gripper at `g` (open to g.width) is clear of the local geometry.
+/// Whether the gripper at `g` (open to g.width) is clear of the local geometry;
+/// `why` names the first blocking sample point, `clearance` is finger_clearance() when clear.
 bool gripper_clear(const LocalGeometry& geo, const GripperGeometry& gripper, const Grasp& g, double* clearance,
                    std::string* why = nullptr);
+/// [0, 1]: the fingers' smallest signed distance to the local geometry over their
+/// sample points, capped at 1 cm (their score term).
+double finger_clearance(const LocalGeometry& geo, const GripperGeometry& gripper, const Grasp& g);
 
 }  // namespace bcse::grasp

@@ -22,7 +22,23 @@ SearchMapClearance SearchMapClearance::of(const VoxelGrid& grid, const Collision
     if (c == Cell::Occupied) out.blocking[i] = policy.blocks(c, p, BodyKind::ArmLink);
     else out.blocking[i] = (resting.empty() || resting[i]) && policy.blocks(c, p, BodyKind::Gripper);
   }
+  out.index_rows();
   return out;
+}
+
+void SearchMapClearance::index_rows() {
+  next_blocking.clear();
+  if (blocking.size() != lattice.size()) return;
+  next_blocking.resize(blocking.size());
+  for (int z = 0; z < lattice.nz; ++z)
+    for (int y = 0; y < lattice.ny; ++y) {
+      const auto row = std::size_t(lattice.index(0, y, z));
+      std::int32_t next = lattice.nx;
+      for (int x = lattice.nx - 1; x >= 0; --x) {
+        if (blocking[row + std::size_t(x)]) next = x;
+        next_blocking[row + std::size_t(x)] = next;
+      }
+    }
 }
 
 bool SearchMapClearance::box_blocked(const OrientedBox3& box, const OrientedBox3* ignore) const {
@@ -40,10 +56,15 @@ bool SearchMapClearance::box_blocked(const OrientedBox3& box, const OrientedBox3
   const int x0 = std::max(0, int(std::floor(lo.x() - 0.5))), x1 = std::min(lattice.nx - 1, int(std::ceil(hi.x() - 0.5)));
   const int y0 = std::max(0, int(std::floor(lo.y() - 0.5))), y1 = std::min(lattice.ny - 1, int(std::ceil(hi.y() - 0.5)));
   const int z0 = std::max(0, int(std::floor(lo.z() - 0.5))), z1 = std::min(lattice.nz - 1, int(std::ceil(hi.z() - 0.5)));
+  // Only blocking cells can answer (in any order: one is enough), so each row
+  // steps from one to the next when it is indexed.
+  const bool indexed = next_blocking.size() == blocking.size();
   for (int z = z0; z <= z1; ++z)
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        if (!blocking[std::size_t(lattice.index(x, y, z))]) continue;
+    for (int y = y0; y <= y1; ++y) {
+      const auto row = std::size_t(lattice.index(0, y, z));
+      const auto next = [&](int x) { return indexed ? (x < lattice.nx ? int(next_blocking[row + std::size_t(x)]) : x) : x; };
+      for (int x = next(x0); x <= x1; x = next(x + 1)) {
+        if (!blocking[row + std::size_t(x)]) continue;
         const Vec3 c = lattice.center(x, y, z);
         const Vec3 d = c - box.center;
         if ((d.cwiseAbs().array() > (reach + Vec3::Constant(h)).array()).any()) continue;
@@ -51,6 +72,7 @@ bool SearchMapClearance::box_blocked(const OrientedBox3& box, const OrientedBox3
         if (ignore && ignore->contains(c)) continue;
         return true;
       }
+    }
   return false;
 }
 

@@ -12,6 +12,7 @@
 
 #include <bcse/roles/mapping.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ namespace bcse::grasp {
 struct SearchMapClearance {
   VoxelLattice lattice;
   std::vector<char> blocking;  ///< per cell: an obstacle in the driver's planning scene
+  /// Per cell, the x of the first blocking cell at or after it in its row (nx
+  /// where none): box_blocked steps from one to the next. Empty: every cell is visited.
+  std::vector<std::int32_t> next_blocking;
   double padding = 0.005;      ///< the driver's safety distance (robot_driver.sim's scene_padding)
   double approach_distance = 0.08;  ///< the driver's pre-grasp offset back along the approach
 
@@ -28,6 +32,8 @@ struct SearchMapClearance {
   static SearchMapClearance of(const VoxelGrid& grid, const CollisionPolicy& policy, const std::vector<char>& resting,
                                double padding, double approach_distance);
   bool empty() const { return blocking.empty(); }
+  /// Fills next_blocking from blocking (of() does).
+  void index_rows();
 
   /// Whether the box comes within `padding` of a blocking cell's cube whose
   /// centre is not inside `ignore` (conservative: the box is grown by the padding).
