@@ -3,6 +3,8 @@
 #include "bullet_shapes.hpp"
 #include "robot_model_impl.hpp"
 
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -18,12 +20,17 @@ namespace {
 constexpr int kLinkKind = 0, kSceneKind = 1;
 constexpr int kRobotGroup = 1 << 6, kSceneGroup = 1 << 7;  // clear of Bullet's predefined groups
 
-struct MinDistance : btCollisionWorld::ContactResultCallback {
+/// The closest-point query's result: the least distance reported (negative: penetration).
+/// btCollisionWorld::contactPairTest's own result hands each point, with this depth as its
+/// distance, to a callback; only the least one matters here.
+struct MinDistance : btManifoldResult {
   double min = std::numeric_limits<double>::infinity();
-  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper*, int, int,
-                           const btCollisionObjectWrapper*, int, int) override {
-    min = std::min(min, static_cast<double>(cp.getDistance()));
-    return 0;
+  MinDistance(const btCollisionObjectWrapper* a, const btCollisionObjectWrapper* b, btScalar threshold)
+      : btManifoldResult(a, b) {
+    m_closestPointDistanceThreshold = threshold;
+  }
+  void addContactPoint(const btVector3&, const btVector3&, btScalar depth) override {
+    min = std::min(min, static_cast<double>(depth));
   }
 };
 
@@ -148,6 +155,21 @@ struct CollisionChecker::Impl : btOverlapFilterCallback {
     return o->getUserIndex2() == kLinkKind ? links[o->getUserIndex()].name : scene[o->getUserIndex()]->name;
   }
 
+  /// The query btCollisionWorld::contactPairTest makes, with the pair's closest-point algorithm
+  /// kept in its broadphase pair instead of built and freed on every call: building one (a
+  /// compound-compound algorithm allocates its own pair cache) cost more than the query.
+  /// Closest-point algorithms keep nothing between calls (they make their child algorithms
+  /// per query), so the distance is the same; Bullet frees the algorithm with the pair.
+  double closest_distance(btBroadphasePair& pair, const btCollisionObject* a, const btCollisionObject* b,
+                          double threshold) {
+    const btCollisionObjectWrapper wa(nullptr, a->getCollisionShape(), a, a->getWorldTransform(), -1, -1);
+    const btCollisionObjectWrapper wb(nullptr, b->getCollisionShape(), b, b->getWorldTransform(), -1, -1);
+    if (!pair.m_algorithm) pair.m_algorithm = dispatcher.findAlgorithm(&wa, &wb, nullptr, BT_CLOSEST_POINT_ALGORITHMS);
+    MinDistance result(&wa, &wb, btScalar(threshold));
+    if (pair.m_algorithm) pair.m_algorithm->processCollision(&wa, &wb, world.getDispatchInfo(), &result);
+    return result.min;
+  }
+
   /// Colliding pairs at the current pose; stops at the first when `all` is false.
   std::vector<Contact> collide(bool all) {
     std::vector<Contact> out;
@@ -158,12 +180,10 @@ struct CollisionChecker::Impl : btOverlapFilterCallback {
       if (!pair_enabled(a, b)) continue;  // the filter may have changed since the pair was cached
       const bool self = a->getUserIndex2() == kLinkKind && b->getUserIndex2() == kLinkKind;
       const double limit = self ? options.self_padding : options.padding;
-      MinDistance cb;
-      cb.m_closestDistanceThreshold = btScalar(limit);
-      world.contactPairTest(a, b, cb);
-      if (!(cb.min < limit)) continue;
+      const double d = closest_distance(pairs[i], a, b, limit);
+      if (!(d < limit)) continue;
       if (b->getUserIndex2() == kLinkKind && a->getUserIndex2() == kSceneKind) std::swap(a, b);
-      Contact c{name_of(a), name_of(b), b->getUserIndex2() == kLinkKind, cb.min};
+      Contact c{name_of(a), name_of(b), b->getUserIndex2() == kLinkKind, d};
       if (c.self && c.other < c.link) std::swap(c.link, c.other);
       out.push_back(std::move(c));
       if (!all) break;
@@ -283,6 +303,8 @@ void CollisionChecker::add_object(const CollisionObject& object) {
   s->object->setCollisionShape(s->shapes->make(object.shape, false));
   s->object->setWorldTransform(detail::to_bt(object.pose));
   s->object->setCollisionFlags(btCollisionObject::CF_STATIC_OBJECT);
+  // Never moved once added: set_pose's AABB update passes over sleeping objects.
+  s->object->setActivationState(ISLAND_SLEEPING);
   s->object->setUserIndex(static_cast<int>(m.scene.size()));
   s->object->setUserIndex2(kSceneKind);
   m.rebuild_allowed(*s);

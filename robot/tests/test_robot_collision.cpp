@@ -239,3 +239,47 @@ TEST(RobotCollision, AttachedObjectMovesWithTheLinkAndMeetsTheTable) {
   c->set_scene(fixtures::table_scene());
   EXPECT_TRUE(c->check_configuration(q).ok);
 }
+
+// The checker keeps each pair's closest-point algorithm between queries (collision_checker.cpp):
+// what a configuration reports must not depend on what was checked before it, and an object
+// removed and added again under the same name is measured with its new shape.
+TEST(RobotCollision, ContactsDoNotDependOnTheConfigurationsCheckedBefore) {
+  const auto scene = [](CollisionChecker& c) {
+    c.set_scene(fixtures::table_scene());
+    const Pose camera = c.model().fk_camera(kObserve);
+    std::vector<Vec3> centres;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) centres.push_back(camera * Vec3((i - 1.5) * 0.02, (j - 1.5) * 0.02, 0.0));
+    c.add_object({"unknown_space", Pose::Identity(), CollisionShape::voxels(centres, 0.02)});
+  };
+  const std::vector<JointVector> qs{kObserve, {0.0, 1.6, 0.6, 0.0, 0.0, 0.0}, {0.0, 0.0, 2.9, 0.0, 0.0, 0.0},
+                                    {0.3, 1.2, 0.9, -0.2, 0.4, 0.1}, kObserve, {0.0, 1.6, 0.6, 0.0, 0.0, 0.0}};
+  auto reused = make_checker();
+  scene(*reused);
+  int contacts = 0;
+  for (const auto& q : qs) {
+    const auto got = reused->contacts(q);
+    auto fresh = make_checker();
+    scene(*fresh);
+    const auto want = fresh->contacts(q);
+    ASSERT_EQ(got.size(), want.size());
+    for (size_t i = 0; i < got.size(); ++i) {
+      EXPECT_EQ(got[i].link, want[i].link);
+      EXPECT_EQ(got[i].other, want[i].other);
+      EXPECT_EQ(got[i].distance, want[i].distance) << got[i].link << "/" << got[i].other;
+    }
+    contacts += static_cast<int>(got.size());
+  }
+  EXPECT_GT(contacts, 3);  // the sequence meets the table, the voxels and the arm itself
+  // Same name, new shape: a sphere where the voxels were, farther than the padding.
+  ASSERT_FALSE(reused->contacts(kObserve).empty());
+  EXPECT_TRUE(reused->remove_object("unknown_space"));
+  const Pose camera = reused->model().fk_camera(kObserve);
+  reused->add_object({"unknown_space", Pose(Eigen::Translation3d(camera * Vec3(0, 0, 0.3))), CollisionShape::sphere(0.02)});
+  EXPECT_TRUE(reused->contacts(kObserve).empty());
+  reused->remove_object("unknown_space");
+  reused->add_object({"unknown_space", Pose(Eigen::Translation3d(camera * Vec3(0, 0, 0.0))), CollisionShape::sphere(0.02)});
+  const auto near = reused->contacts(kObserve);
+  ASSERT_FALSE(near.empty());
+  EXPECT_EQ(near.front().other, "unknown_space");
+}
