@@ -21,11 +21,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> shipped_scenes() {
+/// Every shipped scene; without `heavy`, those of heavy_occlusion/ are left to the heavy test,
+/// which checks the same and more on them.
+std::vector<std::string> shipped_scenes(bool heavy = true) {
   std::vector<std::string> out{"default.yaml"};
   for (const char* set : {"visible", "occluded", "heavy_occlusion"})
-    for (const auto& e : fs::directory_iterator(fs::path(BCSE_SCENES_DIR) / set))
-      if (e.path().extension() == ".yaml") out.push_back(std::string(set) + "/" + e.path().filename().string());
+    if (heavy || std::string(set) != "heavy_occlusion")
+      for (const auto& e : fs::directory_iterator(fs::path(BCSE_SCENES_DIR) / set))
+        if (e.path().extension() == ".yaml") out.push_back(std::string(set) + "/" + e.path().filename().string());
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -36,7 +39,6 @@ class ShippedSceneReach : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedSceneReach, EveryQueryIsSolvableByTheArm) {
   const fs::path path = fs::path(BCSE_SCENES_DIR) / GetParam();
-  // heavy_occlusion scenes get the plain check here; their heavy criteria are the test below.
   reach::ReachOptions o;
   const reach::SceneReach r = reach::check_scene_reach(path, o);
   std::cout << reach::format_reach(r);
@@ -58,7 +60,7 @@ TEST_P(ShippedSceneReach, EveryQueryIsSolvableByTheArm) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(All, ShippedSceneReach, ::testing::ValuesIn(shipped_scenes()),
+INSTANTIATE_TEST_SUITE_P(All, ShippedSceneReach, ::testing::ValuesIn(shipped_scenes(false)),
                          [](const ::testing::TestParamInfo<std::string>& i) {
                            std::string n = i.param;
                            for (char& c : n)
@@ -77,9 +79,14 @@ TEST(SceneReach, HeavyOcclusionScenesMeetTheHeavyCriteria) {
     reach::ReachOptions o;
     o.heavy = true;
     o.hemisphere_views = 100;
-    const reach::SceneReach r = reach::check_scene_reach(fs::path(BCSE_SCENES_DIR) / f, o);
+    const fs::path path = fs::path(BCSE_SCENES_DIR) / f;
+    const reach::SceneReach r = reach::check_scene_reach(path, o);
     std::cout << reach::format_reach(r);
     ASSERT_TRUE(r.observation_ok) << r.observation_reason;
+    // The plain checks of EveryQueryIsSolvableByTheArm, which leaves these scenes to this test.
+    const auto file = world::load_scene(path);
+    EXPECT_LT(robot::position_distance(r.T_observation, file.T_base_camera), 1e-4);
+    ASSERT_EQ(r.queries.size(), file.queries.size());
     for (const auto& q : r.queries) {
       SCOPED_TRACE(f + " " + q.id);
       EXPECT_FALSE(q.expect_visible);
@@ -88,8 +95,8 @@ TEST(SceneReach, HeavyOcclusionScenesMeetTheHeavyCriteria) {
       EXPECT_EQ(q.hemisphere_reachable, 100);
       EXPECT_LE(q.hemisphere_showing, 20);
       EXPECT_GE(q.views_seen, 3);
-      EXPECT_GE(q.grasps_feasible, 1);
-      EXPECT_TRUE(q.ok());
+      EXPECT_GE(q.grasps_feasible, 1) << q.grasp_failure;
+      for (const auto& p : q.problems) ADD_FAILURE() << p;
     }
   }
   EXPECT_EQ(scenes, 4);
