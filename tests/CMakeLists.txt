@@ -9,6 +9,8 @@ add_executable(framework_tests
   cli_test.cpp
 )
 target_link_libraries(framework_tests PRIVATE bcse_core GTest::gtest GTest::gtest_main)
+# Its test files each keep their own helpers under the same names: no unity batches.
+set_target_properties(framework_tests PROPERTIES UNITY_BUILD OFF)
 add_dependencies(framework_tests fixture_good fixture_wrong_abi fixture_abi_3 fixture_wrong_fingerprint fixture_no_entry
   fixture_duplicate fixture_throwing_register fixture_half_bad fixture_crashing_ctor fixture_exiting_ctor)
 if(TARGET bcse)

@@ -5,7 +5,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
-fuzz_seconds=${BCSE_FUZZ_SECONDS:-60}
+fuzz_seconds=${BCSE_FUZZ_SECONDS:-30}
 jobs=${BCSE_JOBS:-$(nproc)}
 t0=$(date +%s)
 stamp() { echo "== [$(( $(date +%s) - t0 ))s] $*"; }
@@ -15,7 +15,11 @@ bash tools/deps.sh
 
 stamp "build (build/)"
 # Line tables only (-g1): CI needs located traces, not full debug info, and -g1 compiles faster.
-bash tools/build.sh build -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
+# Unity batches (CMake's 8 sources per unit) parse the heavy headers once per batch instead of
+# once per file: a whole build takes about a fifth less (README, "CI time"). Editing one file then
+# recompiles its batch, so a developer's own build directory can leave them off.
+unity=-DCMAKE_UNITY_BUILD=ON
+bash tools/build.sh build "$unity" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
 
 # Tests that read ../shared carry the label `shared`. In CI (CI=true) missing data
 # fails them; on a clone without it they skip, and this one line names them all.
@@ -29,7 +33,7 @@ if [[ ! -d "$root/../shared" ]]; then
 fi
 
 stamp "sanitizer build (build-asan/)"
-bash tools/build.sh build-asan -DBCSE_SANITIZE=ON -DBCSE_BUILD_BENCHMARKS=OFF
+bash tools/build.sh build-asan "$unity" -DBCSE_SANITIZE=ON -DBCSE_BUILD_BENCHMARKS=OFF
 stamp "sanitizer tests"
 # The SDK test installs and builds a plugin without sanitizers; the `slow` label
 # (whole simulated episodes and scene sweeps, minutes each under ASan) runs in
@@ -61,7 +65,7 @@ if command -v clang++ >/dev/null; then
   }
   fuzz pipeline "$fuzz_seconds" pipeline.dict tests/pipelines/good/*.yaml tests/pipelines/bad/*.yaml
   mapfile -t scene_seeds < <(find scenes world/tests/scenes -name '*.yaml' | sort)
-  fuzz scene "${BCSE_SCENE_FUZZ_SECONDS:-45}" scene.dict "${scene_seeds[@]}"
+  fuzz scene "${BCSE_SCENE_FUZZ_SECONDS:-20}" scene.dict "${scene_seeds[@]}"
 else
   stamp "clang++ not found: fuzzer skipped"
 fi

@@ -18,6 +18,8 @@ add_executable(world_tests
   test_ground_truth.cpp
   test_large_mesh.cpp)
 target_link_libraries(world_tests PRIVATE bcse_world GTest::gtest_main)
+# Its test files each keep their own helpers under the same names: no unity batches.
+set_target_properties(world_tests PROPERTIES UNITY_BUILD OFF)
 target_compile_definitions(world_tests PRIVATE ${BCSE_WORLD_TEST_DEFS})
 target_include_directories(world_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 # History.* renders whole event histories with the sensor model (about 2 minutes

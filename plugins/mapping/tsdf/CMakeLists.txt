@@ -10,6 +10,8 @@ endif()
 
 if(BCSE_BUILD_TESTS)
   bcse_add_plugin_test(mapping_tsdf_test PLUGIN bcse_mapping_tsdf SOURCES tsdf_test.cpp tsdf_render_test.cpp)
+  # Its test files each keep their own helpers under the same names: no unity batches.
+  set_target_properties(mapping_tsdf_test PROPERTIES UNITY_BUILD OFF)
 endif()
 if(BCSE_BUILD_TESTS AND TARGET bcse_world)  # bcse_world reads the 16-bit depth PNGs
   bcse_add_plugin_test(mapping_tsdf_shared_test PLUGIN bcse_mapping_tsdf
