@@ -19,6 +19,9 @@ set(BCSE_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/bcse/plugins)
 option(BCSE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(BCSE_BUILD_TESTS "Build the tests" ON)
 option(BCSE_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# Off: executables whose every test is labelled `slow` are not built (the sanitizer build
+# runs `ctest -LE slow`, so building them there is work no test uses).
+option(BCSE_SLOW_TESTS "Build the test executables that hold only slow tests" ON)
 option(BCSE_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 # Parts to build; a developer working on one part can build only that one.
 set(BCSE_COMPONENTS "framework;world;robot;plugins;tools" CACHE STRING "Parts to build")

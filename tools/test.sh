@@ -33,11 +33,12 @@ if [[ ! -d "$root/../shared" ]]; then
 fi
 
 stamp "sanitizer build (build-asan/)"
-bash tools/build.sh build-asan "$unity" -DBCSE_SANITIZE=ON -DBCSE_BUILD_BENCHMARKS=OFF
+bash tools/build.sh build-asan "$unity" -DBCSE_SANITIZE=ON -DBCSE_BUILD_BENCHMARKS=OFF -DBCSE_SLOW_TESTS=OFF
 stamp "sanitizer tests"
 # The SDK test installs and builds a plugin without sanitizers; the `slow` label
 # (whole simulated episodes and scene sweeps, minutes each under ASan) runs in
-# the main build below. Everything else runs under both sanitizers.
+# the main build below (so the executables holding only slow tests are not even built
+# here: BCSE_SLOW_TESTS=OFF). Everything else runs under both sanitizers.
 # intercept_tls_get_addr=0: GCC 12's runtime takes a malloc'd dynamic-TLS block (the
 # plugins are dlopen'd) for an old glibc header when it happens to sit 16 bytes into a
 # page, and LeakSanitizer's tracer then segfaults at exit after a test has passed.

@@ -11,7 +11,7 @@ target_link_libraries(bcse_reach PUBLIC bcse_sdk PRIVATE bcse_robot bcse_world)
 set_target_properties(bcse_reach PROPERTIES INSTALL_RPATH "$ORIGIN")
 install(TARGETS bcse_reach LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
-if(BCSE_BUILD_TESTS)
+if(BCSE_BUILD_TESTS AND BCSE_SLOW_TESTS)
   add_executable(test_scene_reach tests/test_scene_reach.cpp)
   target_link_libraries(test_scene_reach PRIVATE bcse_reach bcse_robot bcse_world GTest::gtest GTest::gtest_main)
   target_compile_definitions(test_scene_reach PRIVATE BCSE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

@@ -30,7 +30,9 @@ gtest_discover_tests(world_tests TEST_FILTER "History.*:LargeMesh.Million*" PROP
 
 # The generator plays candidate scenes (without rendering the video): 10-20 s
 # each, over a minute under the sanitizers: slow.
-add_executable(world_generator_tests test_generator.cpp)
-target_link_libraries(world_generator_tests PRIVATE bcse_world GTest::gtest_main)
-target_compile_definitions(world_generator_tests PRIVATE ${BCSE_WORLD_TEST_DEFS})
-gtest_discover_tests(world_generator_tests PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
+if(BCSE_SLOW_TESTS)
+  add_executable(world_generator_tests test_generator.cpp)
+  target_link_libraries(world_generator_tests PRIVATE bcse_world GTest::gtest_main)
+  target_compile_definitions(world_generator_tests PRIVATE ${BCSE_WORLD_TEST_DEFS})
+  gtest_discover_tests(world_generator_tests PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
+endif()

@@ -26,11 +26,13 @@ set_source_files_properties(sampler.cpp PROPERTIES COMPILE_OPTIONS "${pcl_flags}
 target_link_libraries(bcse_grasp_antipodal_objects PRIVATE ${PCL_LIBRARIES})
 if(BCSE_BUILD_TESTS)
   # The driver and the map are the shipped modules, opened by the framework's loader.
-  bcse_add_plugin_test(grasp_antipodal_test PLUGIN bcse_grasp_antipodal SOURCES antipodal_test.cpp LABELS slow)
-  target_compile_definitions(grasp_antipodal_test PRIVATE
-    BCSE_GRASP_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/test_scenes"
-    BCSE_SIM_MODULE="$<TARGET_FILE:bcse_robot_sim>" BCSE_TSDF_MODULE="$<TARGET_FILE:bcse_mapping_tsdf>")
-  add_dependencies(grasp_antipodal_test bcse_robot_sim bcse_mapping_tsdf)
+  if(BCSE_SLOW_TESTS)
+    bcse_add_plugin_test(grasp_antipodal_test PLUGIN bcse_grasp_antipodal SOURCES antipodal_test.cpp LABELS slow)
+    target_compile_definitions(grasp_antipodal_test PRIVATE
+      BCSE_GRASP_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/test_scenes"
+      BCSE_SIM_MODULE="$<TARGET_FILE:bcse_robot_sim>" BCSE_TSDF_MODULE="$<TARGET_FILE:bcse_mapping_tsdf>")
+    add_dependencies(grasp_antipodal_test bcse_robot_sim bcse_mapping_tsdf)
+  endif()
   # The clearance checks against their point-by-point form (one view: not slow).
   bcse_add_plugin_test(grasp_antipodal_clearance_test PLUGIN bcse_grasp_antipodal SOURCES clearance_test.cpp)
   target_compile_definitions(grasp_antipodal_clearance_test PRIVATE

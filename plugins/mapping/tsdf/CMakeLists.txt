@@ -13,7 +13,7 @@ if(BCSE_BUILD_TESTS)
   # Its test files each keep their own helpers under the same names: no unity batches.
   set_target_properties(mapping_tsdf_test PROPERTIES UNITY_BUILD OFF)
 endif()
-if(BCSE_BUILD_TESTS AND TARGET bcse_world)  # bcse_world reads the 16-bit depth PNGs
+if(BCSE_BUILD_TESTS AND BCSE_SLOW_TESTS AND TARGET bcse_world)  # bcse_world reads the 16-bit depth PNGs
   bcse_add_plugin_test(mapping_tsdf_shared_test PLUGIN bcse_mapping_tsdf
     SOURCES tsdf_shared_test.cpp ../common/seven_scenes.cpp LIBRARIES bcse_world LABELS slow)
   target_compile_definitions(mapping_tsdf_shared_test PRIVATE BCSE_SHARED_DIR="${BCSE_MAPPING_SHARED_DIR}")

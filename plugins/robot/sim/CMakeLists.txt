@@ -11,9 +11,11 @@ if(BCSE_BUILD_TESTS)
     SOURCES sim_driver_test.cpp scene_conversion_test.cpp LABELS unit)
   target_compile_definitions(robot_sim_driver_test PRIVATE
     BCSE_ROBOT_SIM_TEST_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/test_scenes")
-  bcse_add_plugin_test(robot_sim_shipped_scenes_test PLUGIN bcse_robot_sim
-    SOURCES shipped_scenes_test.cpp LABELS slow)
-  target_compile_definitions(robot_sim_shipped_scenes_test PRIVATE BCSE_SHIPPED_SCENES="${PROJECT_SOURCE_DIR}/scenes")
+  if(BCSE_SLOW_TESTS)
+    bcse_add_plugin_test(robot_sim_shipped_scenes_test PLUGIN bcse_robot_sim
+      SOURCES shipped_scenes_test.cpp LABELS slow)
+    target_compile_definitions(robot_sim_shipped_scenes_test PRIVATE BCSE_SHIPPED_SCENES="${PROJECT_SOURCE_DIR}/scenes")
+  endif()
   # The module itself, opened by the framework's loader.
   add_executable(robot_sim_plugin_load_test sim_plugin_load_test.cpp)
   target_link_libraries(robot_sim_plugin_load_test PRIVATE bcse_core GTest::gtest GTest::gtest_main)
