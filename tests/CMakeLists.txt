@@ -106,6 +106,7 @@ if(TARGET bcse_std)
 endif()
 target_compile_definitions(bench_tests PRIVATE
   BCSE_FIXTURE_DIR="${BCSE_FIXTURE_DIR}"
+  BCSE_PLUGIN_DIR="${BCSE_PLUGIN_OUTPUT_DIR}"
   BCSE_BENCH_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bench"
   BCSE_BIN="${CMAKE_BINARY_DIR}/bin/bcse")
 gtest_discover_tests(bench_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

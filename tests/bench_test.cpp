@@ -241,3 +241,35 @@ TEST(Bench, IndexHtmlRendersWithEveryImageInChromium) {
   EXPECT_NE(dom.find("data-images-loaded=\"3/3\""), std::string::npos) << dom.substr(0, 600);
   fs::remove_all(profile);
 }
+
+// Each episode of a bench opens only the libraries its pipeline's stages come from (`run
+// --plugin-file`, which the bench fills in after it has loaded and checked every plugin): a run
+// given those files finds nothing else, even on a plugin path that has more, and records the
+// same episode as a run that opens every plugin.
+TEST(Bench, APipelinesOwnLibrariesRunItsEpisodeAsEveryPluginWould) {
+  const std::string std_so = std::string(BCSE_PLUGIN_DIR) + "/bcse_std.so";
+  const std::string fixture_so = std::string(BCSE_FIXTURE_DIR) + "/bench_hazards/bench_hazards.so";
+  ASSERT_TRUE(fs::exists(std_so) && fs::exists(fixture_so));
+  const std::string episode = "run " + kDir + "/search_a.yaml --scene " + kDir + "/scenes/table_a.yaml --query q2 --seed 3";
+  const fs::path only_std = fresh("pf-std");
+  const std::string cmd = std::string(BCSE_BIN) + " " + kPlugins + episode + " --plugin-file " + std_so + " --out " +
+                          only_std.string() + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string err;
+  std::array<char, 4096> buf{};
+  while (size_t n = fread(buf.data(), 1, buf.size(), p)) err.append(buf.data(), n);
+  const int status = pclose(p);
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 2);
+  EXPECT_NE(err.find("unknown plugin 'fixture.query_list'"), std::string::npos) << err;
+
+  const fs::path every = fresh("pf-every"), own = fresh("pf-own");
+  ASSERT_EQ(bcse(episode + " --out " + every.string()).code, 0);
+  ASSERT_EQ(bcse(episode + " --plugin-file " + std_so + " --plugin-file " + fixture_so + " --out " + own.string()).code, 0);
+  const std::string line = slurp(every / "episodes.jsonl");
+  EXPECT_FALSE(line.empty());
+  EXPECT_EQ(line, slurp(own / "episodes.jsonl"));
+  EXPECT_EQ(slurp(every / "results.json"), slurp(own / "results.json"));
+  // run.json names the same libraries, by the same paths.
+  EXPECT_EQ(json::parse(slurp(every / "run.json"))["plugins"], json::parse(slurp(own / "run.json"))["plugins"]);
+  for (const auto& d : {only_std, every, own}) fs::remove_all(d);
+}

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <set>
 
 namespace bcse::cli {
 namespace fs = std::filesystem;
@@ -90,7 +91,20 @@ int run_bench(const Opts& o, const PluginOptions& plugins) {
   s.shards = shards;
   s.resume = o.resume;
   s.timeout = o.timeout > 0 ? o.timeout : e.timeout > 0 ? e.timeout : 600;
-  const Self self = self_of(plugins);
+  Self self = self_of(plugins);
+  for (const auto& p : pipelines) {
+    // The libraries of the pipeline's stages, as this process loaded them; a stage without
+    // one (linked in) leaves the episodes to load every plugin.
+    std::set<std::string> libs;
+    bool all_found = true;
+    for (const auto& s : p.stages) {
+      const StageType* t = s.type ? s.type : reg.find(s.plugin);
+      if (!t || !t->library || t->library->path.empty()) all_found = false;
+      else libs.insert(fs::absolute(t->library->path).string());  // as the episodes would find it
+    }
+    if (all_found && !libs.empty())
+      self.plugin_files[fs::absolute(p.file).lexically_normal().string()] = {libs.begin(), libs.end()};
+  }
   Plan plan = make_plan(e, pipelines, self);
   const int ran = run_plan(plan, s, self);
   const std::string md = write_report(plan, s.out, report_options(o.method_gt));

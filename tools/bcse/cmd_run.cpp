@@ -37,6 +37,7 @@ Command add_run_command(CLI::App& app, PluginOptions& plugins) {
     std::uint64_t seed = 0;
     int episodes = 0;
     std::vector<std::string> sets;
+    std::vector<std::string> plugin_files;
     bool json = false;
   };
   auto o = std::make_shared<Opts>();
@@ -53,13 +54,19 @@ Command add_run_command(CLI::App& app, PluginOptions& plugins) {
       ->check(CLI::NonNegativeNumber);
   // For bcse bench: print the episodes (scene, query, instruction) as JSON lines; run nothing.
   sub->add_flag("--list-episodes", o->list)->group("");
+  // For bcse bench: load only these libraries (those the pipeline's stages come from, which the
+  // bench has loaded and checked): opening every plugin with its dependencies costs each
+  // episode process about 0.3 s of symbol binding.
+  sub->add_option("--plugin-file", o->plugin_files)->group("")->check(CLI::ExistingFile);
   return {sub, [&plugins, o]() {
             std::vector<Override> overrides;
             if (!parse_overrides(o->sets, overrides)) return int(kInputError);
             const std::filesystem::path file = o->pipeline.empty() ? default_pipeline() : std::filesystem::path(o->pipeline);
             Registry reg;
             Pipeline p;
-            if (!load_runnable(file, overrides, plugins, reg, p)) return int(kInputError);
+            PluginOptions only = plugins;
+            only.files = o->plugin_files;
+            if (!load_runnable(file, overrides, only, reg, p)) return int(kInputError);
             RunOptions ro;
             ro.seed = o->seed;
             ro.scene = o->scene;

@@ -10,9 +10,14 @@ namespace bcse::cli {
 namespace fs = std::filesystem;
 
 bool load_all(Registry& reg, const PluginOptions& opts, const std::vector<fs::path>& extra, bool probe) {
-  std::vector<fs::path> dirs = default_plugin_path();
-  for (const auto& d : opts.dirs) dirs.emplace_back(d);
-  for (const auto& d : extra) dirs.push_back(d);
+  std::vector<fs::path> dirs;
+  if (!opts.files.empty()) {
+    dirs.assign(opts.files.begin(), opts.files.end());
+  } else {
+    dirs = default_plugin_path();
+    for (const auto& d : opts.dirs) dirs.emplace_back(d);
+    for (const auto& d : extra) dirs.push_back(d);
+  }
   auto errors = load_plugins(dirs, reg, LoadOptions{.probe = probe});
   for (const auto& e : errors) std::cerr << "error: broken plugin " << e.str() << "\n";
   return errors.empty();

@@ -15,6 +15,9 @@ enum Exit { kOk = 0, kEpisodeFailed = 1, kInputError = 2 };
 /// Extra plugin folders from --plugin-path.
 struct PluginOptions {
   std::vector<std::string> dirs;
+  /// When set, these libraries only: no folder is searched (`bcse run --plugin-file`, which
+  /// bcse bench gives its episodes after loading and checking every plugin itself).
+  std::vector<std::string> files;
 };
 
 /// Loads plugins from the default path plus `extra`; prints every broken plugin

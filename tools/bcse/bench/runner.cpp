@@ -146,6 +146,8 @@ std::vector<nlohmann::json> list_episodes(const Self& self, const Pipeline& p, c
   argv.insert(argv.end(), self.global.begin(), self.global.end());
   argv.insert(argv.end(), {"run", fs::absolute(p.file).string(), "--list-episodes"});
   if (!scene.empty()) argv.insert(argv.end(), {"--scene", scene});
+  if (auto f = self.plugin_files.find(fs::absolute(p.file).lexically_normal().string()); f != self.plugin_files.end())
+    for (const auto& lib : f->second) argv.insert(argv.end(), {"--plugin-file", lib});
   int fds[2];
   if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
   fs::path log = fs::temp_directory_path() / ("bcse-bench-list-" + std::to_string(getpid()) + ".log");
@@ -341,6 +343,8 @@ int run_plan(const Plan& plan, const RunSettings& s, const Self& self) {
                                std::to_string(p.key.trial), "--out", dir.string()});
       if (!p.scene_path.empty()) argv.insert(argv.end(), {"--scene", p.scene_path});
       if (!p.key.query.empty()) argv.insert(argv.end(), {"--query", p.key.query});
+      if (auto f = self.plugin_files.find(p.pipeline_file); f != self.plugin_files.end())
+        for (const auto& lib : f->second) argv.insert(argv.end(), {"--plugin-file", lib});
       pid_t pid = spawn(argv, dir / "log.txt");
       running[pid] = {todo[next], dir, Clock::now()};
       ++next;

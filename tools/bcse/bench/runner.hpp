@@ -4,6 +4,7 @@
 #include "experiment.hpp"
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,9 @@ namespace bcse::bench {
 struct Self {
   std::string exe;                  ///< /proc/self/exe
   std::vector<std::string> global;  ///< --plugin-path ... and --log-level before the subcommand
+  /// Per pipeline file (absolute): the libraries its stages come from, given to its episodes as
+  /// `run --plugin-file`; a pipeline without an entry loads every plugin.
+  std::map<std::string, std::vector<std::string>> plugin_files;
 };
 
 /// Lists every episode of the experiment (one `bcse run --list-episodes` per
