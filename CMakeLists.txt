@@ -27,6 +27,11 @@ option(BCSE_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 set(BCSE_COMPONENTS "framework;world;robot;plugins;tools" CACHE STRING "Parts to build")
 
 add_compile_options(-Wall -Wextra)
+if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # A unity batch #includes the .cpp files, so GCC takes each for a header and warns when one
+  # of its classes uses a type from the file's anonymous namespace (renderer.cpp's Impl, test fixtures).
+  add_compile_options(-Wno-subobject-linkage)
+endif()
 if(BCSE_SANITIZE OR BCSE_FUZZ)
   # Fuzz builds sanitize everything they link, so a bug found is a report, not luck.
   # -O1 -g1 (after the build type's -O2 -g, so they win): sanitized code compiles
