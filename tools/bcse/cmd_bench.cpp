@@ -98,12 +98,12 @@ int run_bench(const Opts& o, const PluginOptions& plugins) {
     std::set<std::string> libs;
     bool all_found = true;
     for (const auto& s : p.stages) {
-      const StageType* t = s.type ? s.type : reg.find(s.plugin);
+      const StageType* t = s.type;  // validation resolved it
       if (!t || !t->library || t->library->path.empty()) all_found = false;
       else libs.insert(fs::absolute(t->library->path).string());  // as the episodes would find it
     }
     if (all_found && !libs.empty())
-      self.plugin_files[fs::absolute(p.file).lexically_normal().string()] = {libs.begin(), libs.end()};
+      self.plugin_files[bench::pipeline_key(p.file)] = {libs.begin(), libs.end()};
   }
   Plan plan = make_plan(e, pipelines, self);
   const int ran = run_plan(plan, s, self);

@@ -9,6 +9,7 @@
 #include <bcse/robot/observation_pose.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -172,6 +173,13 @@ std::optional<ViewCandidate> Antipodal::refinement_view(const LocalGeometry& geo
     ++tried;
     if (auto q = robot->reach_camera(o.view.T_base_camera, &geo.map, ctx)) {
       o.view.joints = *q;
+      const Vec3 eye = o.view.T_base_camera.translation();
+      std::ostringstream at;
+      at.precision(3);
+      at << "grasp_generator.antipodal: refinement view " << tried << " of " << options.size() << " at (" << eye.x()
+         << ", " << eye.y() << ", " << eye.z() << ") sees " << o.view.score << " of " << unknown_points.size()
+         << " unknown points around p*";
+      ctx.log(LogLevel::Debug, at.str());
       return o.view;
     }
   }
@@ -272,14 +280,23 @@ GraspProposal Antipodal::generate(const GraspRequest& req, Context& ctx) {
   std::string first_refusal;
   int checked = 0;
   if (robot) {
+    // Each grasp as ranked, then its twin turned a half turn about the approach:
+    // the same finger contacts with the wrist (camera, link6) on the other side,
+    // which is what a tight opening decides. The sampler's suppression keeps one.
+    const Mat3 half_turn = Eigen::AngleAxisd(std::numbers::pi, Vec3::UnitZ()).toRotationMatrix();
     for (const Grasp& g : out.grasps) {
       if (checked++ >= max_checks_) break;
-      const MotionResult r = robot->check_grasp(g, &req.map, ctx);
-      if (r.ok) {
-        out.plan = g;
-        break;
+      Grasp twin = g;
+      twin.T_base_grasp.linear() = g.T_base_grasp.linear() * half_turn;
+      for (const Grasp* h : std::array<const Grasp*, 2>{&g, &twin}) {
+        const MotionResult r = robot->check_grasp(*h, &req.map, ctx);
+        if (r.ok) {
+          out.plan = *h;
+          break;
+        }
+        if (first_refusal.empty()) first_refusal = r.reason;
       }
-      if (first_refusal.empty()) first_refusal = r.reason;
+      if (out.plan) break;
     }
   }
   if (out.plan) {

@@ -217,3 +217,69 @@ TEST(SearchMapClearance, ACellCubeBlocksWithinThePaddingUnlessBetweenTheFingers)
     EXPECT_FALSE(m.box_blocked(b, nullptr));
   }
 }
+
+namespace {
+
+// The sim driver, except that check_grasp refuses one wrist orientation: the
+// gripper frame of the first grasp it is asked about (a cabinet board beside
+// the camera, say). Every other call goes to the sim driver.
+struct RefusesOneWrist : RobotDriver {
+  RobotDriver& sim;
+  std::optional<Mat3> refused;
+  std::vector<Grasp> asked;
+  explicit RefusesOneWrist(RobotDriver& d) : sim(d) {}
+  std::vector<EpisodeSpec> episodes(const std::string& s, Context& c) override { return sim.episodes(s, c); }
+  Video history(Context& c) override { return sim.history(c); }
+  RgbdFrame observe(Context& c) override { return sim.observe(c); }
+  std::optional<JointVector> reach_camera(const Pose& T, const Map* m, Context& c) override {
+    return sim.reach_camera(T, m, c);
+  }
+  MotionResult move_camera(const Pose& T, const Map* m, Context& c) override { return sim.move_camera(T, m, c); }
+  MotionResult move_joints(const std::vector<JointVector>& p, const Map* m, Context& c) override {
+    return sim.move_joints(p, m, c);
+  }
+  GraspResult grasp(const Grasp& g, const Map* m, Context& c) override { return sim.grasp(g, m, c); }
+  JointVector joints(Context& c) override { return sim.joints(c); }
+  const GroundTruth* ground_truth() const override { return sim.ground_truth(); }
+  MotionResult check_grasp(const Grasp& g, const Map* m, Context& c) override {
+    asked.push_back(g);
+    if (!refused) refused = g.T_base_grasp.linear();
+    if (g.T_base_grasp.linear().isApprox(*refused, 1e-9)) return {false, "link6 collides with a board (test)"};
+    return sim.check_grasp(g, m, c);
+  }
+};
+
+}  // namespace
+
+// A parallel-jaw grasp turned a half turn about its approach closes on the same
+// contacts with the wrist on the other side; the sampler keeps one of the two,
+// so the generator checks the other when the ranked one is refused, before the
+// next ranked grasp.
+TEST(Antipodal, ARefusedGraspIsTriedWithItsWristTurnedAHalfTurn) {
+  Episode e("single_cylinder.yaml", 1);
+  {  // the refinement views the generator asks for, as the program takes them
+    WithRobot sim(e.grasp_h.context(), &e.driver);
+    for (int k = 0; k < 2; ++k) {
+      const GraspProposal r = e.grasps.generate({*e.map, e.p_star, nullptr, &e.frame, true}, sim);
+      if (!r.refine) break;
+      ASSERT_TRUE(e.driver.move_camera(r.refine->T_base_camera, e.map.get(), e.driver_h.context()).ok);
+      e.frame = e.driver.observe(e.driver_h.context());
+      e.mapping.integrate(*e.map, e.frame, nullptr, e.mapping_h.context());
+    }
+  }
+  RefusesOneWrist driver(e.driver);
+  WithRobot ctx(e.grasp_h.context(), &driver);
+  const GraspProposal p = e.grasps.generate({*e.map, e.p_star, nullptr, &e.frame, false}, ctx);
+  ASSERT_TRUE(p.plan.has_value()) << p.reason;
+  ASSERT_GE(driver.asked.size(), 2u);
+  const Grasp& first = p.grasps.front();
+  EXPECT_TRUE(driver.asked[0].T_base_grasp.isApprox(first.T_base_grasp, 1e-12));
+  // The second check and the plan: the first grasp's twin, same centre and closing line.
+  const Mat3 R = first.T_base_grasp.linear(), T = p.plan->T_base_grasp.linear();
+  EXPECT_TRUE(p.plan->T_base_grasp.isApprox(driver.asked[1].T_base_grasp, 1e-12));
+  EXPECT_LT((p.plan->T_base_grasp.translation() - first.T_base_grasp.translation()).norm(), 1e-12);
+  EXPECT_NEAR(T.col(2).dot(R.col(2)), 1.0, 1e-12);   // the same approach
+  EXPECT_NEAR(T.col(1).dot(R.col(1)), -1.0, 1e-12);  // the closing axis reversed: the fingers swap
+  EXPECT_NEAR(T.col(0).dot(R.col(0)), -1.0, 1e-12);  // the wrist on the other side
+  EXPECT_EQ(p.plan->width, first.width);
+}

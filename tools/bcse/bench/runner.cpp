@@ -25,6 +25,8 @@ namespace bcse::bench {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+std::string pipeline_key(const fs::path& file) { return fs::absolute(file).lexically_normal().string(); }
+
 namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
@@ -146,7 +148,7 @@ std::vector<nlohmann::json> list_episodes(const Self& self, const Pipeline& p, c
   argv.insert(argv.end(), self.global.begin(), self.global.end());
   argv.insert(argv.end(), {"run", fs::absolute(p.file).string(), "--list-episodes"});
   if (!scene.empty()) argv.insert(argv.end(), {"--scene", scene});
-  if (auto f = self.plugin_files.find(fs::absolute(p.file).lexically_normal().string()); f != self.plugin_files.end())
+  if (auto f = self.plugin_files.find(pipeline_key(p.file)); f != self.plugin_files.end())
     for (const auto& lib : f->second) argv.insert(argv.end(), {"--plugin-file", lib});
   int fds[2];
   if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
@@ -209,7 +211,7 @@ Plan make_plan(const Experiment& e, const std::vector<Pipeline>& pipelines, cons
       for (int t = 0; t < e.trials; ++t) {
         Planned x;
         x.key = {p.name, scene, ep.at("query"), t};
-        x.pipeline_file = fs::absolute(p.file).lexically_normal().string();
+        x.pipeline_file = pipeline_key(p.file);
         x.scene_path = scene_path.empty() ? "" : fs::absolute(scene_path).lexically_normal().string();
         x.instruction = ep.at("instruction");
         x.condition = condition_of(x.scene_path, x.key.query);

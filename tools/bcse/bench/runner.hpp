@@ -19,6 +19,9 @@ struct Self {
   std::map<std::string, std::vector<std::string>> plugin_files;
 };
 
+/// A pipeline file as plans and Self::plugin_files key it: absolute, normalised.
+std::string pipeline_key(const std::filesystem::path& file);
+
 /// Lists every episode of the experiment (one `bcse run --list-episodes` per
 /// driver configuration and scene argument) and expands trials. Throws
 /// std::runtime_error naming the pipeline and scene that could not be listed.
