@@ -8,9 +8,7 @@ bcse_add_plugin(bcse_mapping_octomap SOURCES octomap_plugin.cpp octomap_map.cpp 
 target_include_directories(bcse_mapping_octomap_objects SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 
 if(BCSE_BUILD_TESTS)
-  # Compared cell by cell with the TSDF on the same frames: the TSDF map is linked in from source.
-  set(tsdf ${CMAKE_CURRENT_SOURCE_DIR}/../tsdf)
-  bcse_add_plugin_test(mapping_octomap_test PLUGIN bcse_mapping_octomap
-    SOURCES octomap_test.cpp ${tsdf}/tsdf_map.cpp ${tsdf}/tsdf_volume.cpp ${tsdf}/tsdf_render.cpp ${tsdf}/tsdf_walk.cpp
-            ${tsdf}/tsdf_integrate.cpp)
+  # Compared cell by cell with the TSDF on the same frames: the TSDF map is linked in.
+  bcse_add_plugin_test(mapping_octomap_test PLUGIN bcse_mapping_octomap SOURCES octomap_test.cpp
+    LIBRARIES bcse_mapping_tsdf_core)
 endif()
