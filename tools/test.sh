@@ -47,10 +47,9 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0 UBSAN_OPTI
 
 if command -v clang++ >/dev/null; then
   # A framework-only build: scene_fuzz compiles just world/'s scene files (no Embree, no Bullet).
-  # Unity batches: 92 s instead of 128 s here, no warning, the same fuzzers.
   stamp "fuzz build (build-fuzz/)"
   bash tools/build.sh build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-    -DBCSE_FUZZ=ON -DBCSE_COMPONENTS=framework -DBCSE_BUILD_TESTS=OFF -DCMAKE_UNITY_BUILD=ON
+    -DBCSE_FUZZ=ON -DBCSE_COMPONENTS=framework -DBCSE_BUILD_TESTS=OFF
   # fuzz TARGET SECONDS DICT SEED_FILES...: a finding (crash, leak, timeout) fails CI.
   fuzz() {
     local target=$1 seconds=$2 dict=$3 corpus
