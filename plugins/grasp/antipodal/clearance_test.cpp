@@ -132,6 +132,36 @@ TEST(AntipodalClearance, GripperClearAnswersAsEveryPointInTurn) {
   EXPECT_GT(map, 30);
 }
 
+TEST(AntipodalClearance, TheFastCheckAnswersAsEveryPointInTurnWhateverItsProbe) {
+  // The sampler asks it for every variant after a pose's first: a wrong "clear"
+  // would put fingers into the map, a wrong "blocked" would lose grasps.
+  Maps m;
+  const grasp::GripperGeometry& gr = m.e.grasps.gripper();
+  grasp::BlockingProbe carried;  // as the sampler carries it from variant to variant
+  int clear = 0, from_probe = 0;
+  const auto grasps = random_grasps(m.e.p_star, gr.max_opening, 3000);
+  for (std::size_t n = 0; n < grasps.size(); ++n) {
+    const Grasp& g = grasps[n];
+    double c = -1;
+    std::string why;
+    const bool ok = reference_clear(m.geo, gr, g, &c, &why);
+    const grasp::BlockingProbe before = carried;
+    ASSERT_EQ(grasp::gripper_clear_fast(m.geo, gr, g, carried), ok) << "grasp " << n;
+    grasp::BlockingProbe none;
+    ASSERT_EQ(grasp::gripper_clear_fast(m.geo, gr, g, none), ok) << "grasp " << n;
+    if (ok) {
+      EXPECT_EQ(carried.box, before.box);  // a clear pose leaves the probe as it was
+    } else {
+      ASSERT_GE(carried.box, 0);
+      from_probe += before.box == carried.box && before.i == carried.i && before.j == carried.j && before.k == carried.k;
+    }
+    clear += ok;
+  }
+  EXPECT_GT(clear, 30);
+  EXPECT_GT(3000 - clear, 300);
+  EXPECT_GT(from_probe, 0);  // the carried probe answered some poses by itself
+}
+
 TEST(AntipodalClearance, SearchMapRowsIndexLeaveTheAnswersAsEveryCell) {
   Maps m;
   grasp::SearchMapClearance plain = m.search;

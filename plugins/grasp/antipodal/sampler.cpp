@@ -92,19 +92,36 @@ bool LocalGeometry::blocks(const Vec3& p) const {
 
 namespace {
 
-// Calls f(p) on a box's sample points (a lattice of at most `spacing`, faces
-// included, in x, y, z order) until it returns false; whether it never did.
+// A box's sample points: a lattice of at most `spacing`, faces included,
+// index (i, j, k) in [0, n]^3. Every order of visiting them computes the same
+// points, so a check's yes or no does not depend on the order.
+struct BoxSamples {
+  Pose T;
+  Vec3 size;
+  Eigen::Vector3i n;
+  BoxSamples(const Pose& T_box, const Vec3& box_size, double spacing)
+      : T(T_box), size(box_size), n((box_size / spacing).array().ceil().cast<int>().max(1).matrix()) {}
+  Vec3 point(int i, int j, int k) const {
+    const Vec3 l(size.x() * (double(i) / n.x() - 0.5), size.y() * (double(j) / n.y() - 0.5),
+                 size.z() * (double(k) / n.z() - 0.5));
+    return T * l;
+  }
+};
+
+// Calls f(p) on the sample points in x, y, z order until it returns false;
+// whether it never did.
+template <class F>
+bool each_point(const BoxSamples& b, F&& f) {
+  for (int i = 0; i <= b.n.x(); ++i)
+    for (int j = 0; j <= b.n.y(); ++j)
+      for (int k = 0; k <= b.n.z(); ++k)
+        if (!f(b.point(i, j, k))) return false;
+  return true;
+}
+
 template <class F>
 bool each_point(const Pose& T_box, const Vec3& size, double spacing, F&& f) {
-  const Eigen::Vector3i n = (size / spacing).array().ceil().cast<int>().max(1).matrix();
-  for (int i = 0; i <= n.x(); ++i)
-    for (int j = 0; j <= n.y(); ++j)
-      for (int k = 0; k <= n.z(); ++k) {
-        const Vec3 l(size.x() * (double(i) / n.x() - 0.5), size.y() * (double(j) / n.y() - 0.5),
-                     size.z() * (double(k) / n.z() - 0.5));
-        if (!f(T_box * l)) return false;
-      }
-  return true;
+  return each_point(BoxSamples(T_box, size, spacing), f);
 }
 
 // The fingers' boxes at g, open to g.width (left, then right).
@@ -118,24 +135,51 @@ std::array<Pose, 2> finger_poses(const GripperGeometry& gr, const Grasp& g) {
   return out;
 }
 
+// Left finger, right finger, palm: the boxes gripper_clear samples.
+std::array<BoxSamples, 3> gripper_samples(const GripperGeometry& gr, const Grasp& g) {
+  const auto F = finger_poses(gr, g);
+  return {BoxSamples(F[0], gr.finger_size, 0.004), BoxSamples(F[1], gr.finger_size, 0.004),
+          BoxSamples(g.T_base_grasp * gr.T_grasp_palm, gr.palm_size, 0.008)};
+}
+
 }  // namespace
 
 bool gripper_clear(const LocalGeometry& geo, const GripperGeometry& gr, const Grasp& g, double* clearance, std::string* why) {
   // Every sample point against the maps, the fingers' then the palm's (the
   // first blocking one names the reason); only a clear pose is measured.
-  const auto clear = [&](const Pose& T_box, const Vec3& size, double spacing, bool finger) {
-    return each_point(T_box, size, spacing, [&](const Vec3& p) {
+  const auto boxes = gripper_samples(gr, g);
+  for (std::size_t b = 0; b < boxes.size(); ++b) {
+    const bool finger = b < 2;
+    const bool ok = each_point(boxes[b], [&](const Vec3& p) {
       if (!geo.blocks(p)) return true;
       if (why) *why = (geo.state(p) == Cell::Occupied ? "occupied" : "unknown") +
                       std::string(geo.fine && geo.fine->contains(p) && geo.fine->state(p) != Cell::Unknown ? " (fine)" : " (map)") +
                       (finger ? " finger" : " palm");
       return false;
     });
-  };
-  for (const Pose& F : finger_poses(gr, g))
-    if (!clear(F, gr.finger_size, 0.004, true)) return false;
-  if (!clear(g.T_base_grasp * gr.T_grasp_palm, gr.palm_size, 0.008, false)) return false;
+    if (!ok) return false;
+  }
   if (clearance) *clearance = finger_clearance(geo, gr, g);
+  return true;
+}
+
+bool gripper_clear_fast(const LocalGeometry& geo, const GripperGeometry& gr, const Grasp& g, BlockingProbe& probe) {
+  // Most variants are blocked, and by a region several samples wide: ask the
+  // point that blocked the last variant, then a lattice of every third sample,
+  // then all of them (a few asked twice; each answer is the same every time).
+  const auto boxes = gripper_samples(gr, g);
+  if (probe.box >= 0 && geo.blocks(boxes[std::size_t(probe.box)].point(probe.i, probe.j, probe.k))) return false;
+  for (const int stride : {3, 1})
+    for (std::size_t b = 0; b < boxes.size(); ++b) {
+      const BoxSamples& s = boxes[b];
+      for (int i = 0; i <= s.n.x(); i += stride)
+        for (int j = 0; j <= s.n.y(); j += stride)
+          for (int k = 0; k <= s.n.z(); k += stride)
+            if (geo.blocks(s.point(i, j, k))) {
+              probe = {int(b), i, j, k};
+              return false;
+            }
+    }
   return true;
 }
 
@@ -399,13 +443,20 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
     std::string why;
     const Grasp asked = g;
     bool clear = false;
+    BlockingProbe probe;
     for (double retreat = 0; !clear && retreat <= o.max_retreat + 1e-9; retreat += o.retreat_step) {
       if (retreat > 0 && associate(asked.width, retreat)) break;  // backed off past the target
       g = asked;
       g.T_base_grasp.translation() -= retreat * asked.T_base_grasp.linear().col(2);
       while (true) {
+        // The first variant names what blocks the pose (the local maps asked
+        // first); the others only need a yes or no, the cheaper search map first.
         std::string blocked;
-        if (gripper_clear(geo, gr, g, nullptr, &blocked) && (!geo.search || geo.search->gripper_clear(gr, g, &blocked))) {
+        const bool ok = why.empty() ? gripper_clear(geo, gr, g, nullptr, &blocked) &&
+                                          (!geo.search || geo.search->gripper_clear(gr, g, &blocked))
+                                    : (!geo.search || geo.search->gripper_clear(gr, g)) &&
+                                          gripper_clear_fast(geo, gr, g, probe);
+        if (ok) {
           cand.clearance = finger_clearance(geo, gr, g);  // measured on the kept variant only
           clear = true;
           break;

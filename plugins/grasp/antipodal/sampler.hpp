@@ -104,6 +104,17 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
                            const GripperGeometry& gripper, const SamplerOptions& o, std::uint64_t seed,
                            const std::function<bool(const SampleResult&)>& surface_only = {});
 
+/// A sample point of gripper_clear's boxes (0, 1: left, right finger; 2: palm;
+/// -1: none) that blocked a pose: the first to ask for a similar pose.
+struct BlockingProbe {
+  int box = -1, i = 0, j = 0, k = 0;
+};
+
+/// gripper_clear's yes or no without the reason or the clearance, asking the
+/// points in an order that finds a blocked pose sooner; `probe` is asked first
+/// and becomes the blocking point found.
+bool gripper_clear_fast(const LocalGeometry& geo, const GripperGeometry& gripper, const Grasp& g, BlockingProbe& probe);
+
 /// Whether the gripper at `g` (open to g.width) is clear of the local geometry;
 /// `why` names the first blocking sample point, `clearance` is finger_clearance() when clear.
 bool gripper_clear(const LocalGeometry& geo, const GripperGeometry& gripper, const Grasp& g, double* clearance,
