@@ -108,6 +108,7 @@ Command add_scene_command(CLI::App& app) {
                       ro.heavy = o->heavy;
                       ro.hemisphere_views = o->heavy ? o->hemisphere : 0;
                       ro.stop_early = false;  // report every feasible grasp and seeing view
+                      if (o->grasps) ro.observe_rolls = 3;  // observability from every roll the arm reaches
                       const auto r = reach::check_scene_reach(f, ro);
                       std::cout << reach::format_reach(r, o->grasps);
                       if (!r.ok()) {

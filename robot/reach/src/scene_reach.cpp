@@ -30,13 +30,24 @@ std::string fixed(double v, int digits = 0) {
   return s.str();
 }
 
-world::RenderOptions masks_only() {
+// Masks, and depth with the sensor's holes: a cell the stereo camera loses (the band the
+// right imager cannot see, grazing faces, depth edges) is not observed, whatever the
+// geometry shows. Noise only moves a surface by millimetres, so it stays off.
+world::RenderOptions masks_and_sensor_holes() {
   world::RenderOptions o;
   o.color = false;
   o.shadows = false;
   o.depth_noise = false;
-  o.depth_holes = false;
+  o.depth_holes = true;
   return o;
+}
+
+// T turned about its optical axis by quarter turns: the same view for a geometry check,
+// not for a stereo camera, whose baseline (and occlusion band) turns with it.
+Pose rolled(const Pose& T, int quarters) {
+  Pose R = T;
+  R.linear() = T.linear() * Eigen::AngleAxisd(quarters * std::numbers::pi / 2, Vec3::UnitZ()).toRotationMatrix();
+  return R;
 }
 
 std::size_t target_pixels(const world::RenderResult& r, const world::TargetTruth& t) {
@@ -276,7 +287,7 @@ SceneReach check_scene_reach(const std::filesystem::path& file, const ReachOptio
   const std::vector<Pose> poses = w.poses();
   arm.checker->set_scene(robot_sim::collision_scene(*scene, poses));
   robot::SafeArm safe(arm.model, arm.checker, obs.q, nullptr, arm.motion);
-  const auto render = masks_only();
+  const auto render = masks_and_sensor_holes();
   const world::RenderResult initial = w.render(out.T_observation, render);
 
   for (const auto& q : scene->queries) {
@@ -327,6 +338,14 @@ SceneReach check_scene_reach(const std::filesystem::path& file, const ReachOptio
       // Views the arm reaches (IK, then the driver's planning check) that see the target.
       robot::IkOptions quick;
       quick.num_seeds = 8;
+      // The same view turned about its optical axis, where the arm reaches it.
+      const auto observe_rolled = [&](const Pose& T) {
+        if (probes.empty()) return;
+        for (int k = 1; k <= o.observe_rolls; ++k) {
+          const Pose R = rolled(T, k);
+          if (arm.model->ik_camera(R, obs.q, quick).ok && safe.plan_camera_to(R).ok) observe(R, w.render(R, render));
+        }
+      };
       for (const Pose& T : views_around(t.box.center, {0.35, 0.45}, {20, 35, 50, 65}, 12)) {
         if (T.translation().z() < 0.08) continue;
         if (!arm.model->ik_camera(T, obs.q, quick).ok) continue;  // cheap filter before rendering
@@ -336,6 +355,7 @@ SceneReach check_scene_reach(const std::filesystem::path& file, const ReachOptio
         if (!safe.plan_camera_to(T).ok) continue;
         ++r.views_seen;
         observe(T, view);
+        observe_rolled(T);
         if (o.stop_early && r.views_seen >= o.views_needed) break;
       }
       if (r.views_seen < o.views_needed)
@@ -374,6 +394,7 @@ SceneReach check_scene_reach(const std::filesystem::path& file, const ReachOptio
           const world::RenderResult view = w.render(T, render);
           if (target_pixels(view, t) >= o.show_pixels) ++r.hemisphere_showing;
           observe(T, view);
+          observe_rolled(T);
         }
         if (r.hemisphere_reachable < o.hemisphere_views)
           r.problems.push_back("only " + std::to_string(r.hemisphere_reachable) + " reachable hemisphere views of " +

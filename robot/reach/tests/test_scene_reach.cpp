@@ -124,6 +124,29 @@ TEST(SceneReach, AGraspWithAFingerInTheTargetsShadowIsNotObservable) {
   EXPECT_LT(q.grasps_observable, q.grasps_feasible);
 }
 
+// The wrist camera is a stereo pair: a point the right imager cannot see has no depth. In
+// heavy_occlusion_2 the one feasible grasp's front finger hangs in the slot behind the cabinet's
+// front board, which the views as sampled lose to that occlusion band; the same views turned
+// about their optical axis (the roll is free) turn the band with the baseline and show it.
+TEST(SceneReach, TheCamerasRollDecidesWhetherAHeavyGraspIsObservable) {
+  const fs::path path = fs::path(BCSE_SCENES_DIR) / "heavy_occlusion/heavy_occlusion_2.yaml";
+  reach::ReachOptions o;  // as `bcse scene check --reach --heavy --grasps` asks
+  o.hemisphere_views = 100;
+  o.stop_early = false;
+  const auto observable = [&](int rolls) {
+    o.observe_rolls = rolls;
+    const reach::SceneReach r = reach::check_scene_reach(path, o);
+    EXPECT_EQ(r.queries.size(), 1u);
+    const reach::QueryReach& q = r.queries.at(0);
+    EXPECT_EQ(q.grasp_found, "top yaw 180");
+    EXPECT_EQ(q.observability.size(), 1u);
+    std::cout << (q.observability.empty() ? "" : q.observability.front()) << "\n";
+    return q.grasps_observable;
+  };
+  EXPECT_EQ(observable(0), 0);
+  EXPECT_EQ(observable(3), 1);
+}
+
 TEST(SceneReach, AnUnreachableObservationPoseIsAnError) {
   // The old scenes' camera, 0.12 m in front of the base at 0.52 m: out of the arm's reach.
   const fs::path dir = fs::temp_directory_path() / ("bcse_reach_" + std::to_string(::getpid()));

@@ -36,9 +36,14 @@ struct ReachOptions {
   /// pose, the reachable views of the target, the hemisphere views) show at least this
   /// share of each finger's swept space (pre-grasp to grasp) as free and some target
   /// surface between each finger and the grasp axis: what a method that keeps its
-  /// fingers out of unknown space needs to plan it.
+  /// fingers out of unknown space needs to plan it. The views' depth comes through the
+  /// sensor model's holes (noise off), as the wrist camera gives it.
   double observable_free_share = 0.9;
   std::size_t observable_contact_points = 5;
+  /// Each reachable view of a hidden target is also observed turned 1..n quarter turns
+  /// about its optical axis, where the arm reaches that: the roll is free, and a stereo
+  /// camera's occlusion band turns with its baseline. 0: as sampled only.
+  int observe_rolls = 0;
 };
 
 struct QueryReach {
