@@ -210,10 +210,7 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
   k.min_depth = 0.01;
   k.max_depth = o.view_distance + 2 * o.crop_radius;
   const bool use_fine = geo.fine && geo.fine->frames() > 0 && geo.fine->contains(p_star);
-  // The views are independent (maps are only read): rendered and given normals
-  // on both cores, then pooled in view order, so the cloud is the same.
-  std::vector<std::vector<pcl::PointNormal>> per_view(static_cast<std::size_t>(std::max(0, o.virtual_views)));
-  tbb::parallel_for(0, o.virtual_views, [&](int v) {
+  for (int v = 0; v < o.virtual_views; ++v) {
     Vec3 dir(0, 0, 1);
     if (v > 0) {
       const double az = 2 * std::numbers::pi * (v - 1) / std::max(1, o.virtual_views - 1), el = 50 * kDeg;
@@ -231,7 +228,7 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
         if ((p - p_star).norm() > o.crop_radius) continue;
         pts->push_back(pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())));
       }
-    if (pts->size() < 3) return;
+    if (pts->size() < 3) continue;
     pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
     ne.setInputCloud(pts);
     ne.setSearchMethod(pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
@@ -239,21 +236,16 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
     ne.setViewPoint(float(eye.x()), float(eye.y()), float(eye.z()));
     pcl::PointCloud<pcl::Normal> normals;
     ne.compute(normals);
-    auto& mine = per_view[std::size_t(v)];
     for (std::size_t i = 0; i < pts->size(); ++i) {
       const auto& n = normals[i];
       if (!std::isfinite(n.normal_x)) continue;
       pcl::PointNormal pn;
       pn.x = (*pts)[i].x, pn.y = (*pts)[i].y, pn.z = (*pts)[i].z;
       pn.normal_x = n.normal_x, pn.normal_y = n.normal_y, pn.normal_z = n.normal_z;
-      mine.push_back(pn);
-    }
-  });
-  for (int v = 0; v < o.virtual_views; ++v)
-    for (const auto& pn : per_view[std::size_t(v)]) {
       pooled->push_back(pn);
       view_of.push_back(v);
     }
+  }
   const auto P = [&](std::size_t i) { return Vec3((*pooled)[i].x, (*pooled)[i].y, (*pooled)[i].z); };
   const auto N = [&](std::size_t i) {
     return Vec3((*pooled)[i].normal_x, (*pooled)[i].normal_y, (*pooled)[i].normal_z).normalized();
