@@ -21,6 +21,8 @@ PKGS=(
   libopencv-dev
   # grasp_generator.antipodal: clouds, neighbourhoods, normals (only inside its sampler.cpp)
   libpcl-dev
+  # grasp_generator.antipodal's episode picture: PNG deflate
+  zlib1g-dev
   # bcse bench: plots, and the test that renders its index.html
   python3-matplotlib chromium
 )

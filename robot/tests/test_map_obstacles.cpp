@@ -90,6 +90,42 @@ TEST(MapObstacles, PolicyDecidesWhatBlocks) {
   EXPECT_EQ(half.unknown_cells, m.unknown_cells);
 }
 
+TEST(MapObstacles, CellsComputedOnceGiveEveryIgnoreSetTheSameObjects) {
+  // The planner's path: the map's blocking cells once per revision, then each
+  // grasp's boxes between the fingers left out; cell for cell what the one-call
+  // form gives, in the same order (the merged boxes depend on it).
+  const VoxelGrid g = test_grid();
+  const CollisionPolicy policy{g.lattice.box(), false};
+  OrientedBox3 swept;
+  swept.center = Vec3(0.45, 0.1, 0.02);
+  swept.extents = Vec3(0.06, 0.04, 0.1);
+  MapObstacleOptions base;
+  base.known_free = {swept};
+  const MapObstacleCells cells = map_obstacle_cells(g, policy, base);
+  OrientedBox3 a, b;
+  a.center = Vec3(0.28, -0.07, 0.05);  // a corner of the occupied block
+  a.extents = Vec3(0.03, 0.02, 0.04);
+  b.center = Vec3(0.5, 0.15, 0.02);  // inside the unknown slab, turned
+  b.extents = Vec3(0.05, 0.03, 0.02);
+  b.rotation = Eigen::AngleAxisd(0.6, Vec3::UnitZ()).toRotationMatrix();
+  for (const std::vector<OrientedBox3>& ignore : {std::vector<OrientedBox3>{}, {a}, {b}, {a, b}}) {
+    MapObstacleOptions o = base;
+    o.ignore = ignore;
+    const MapObstacles direct = map_obstacles(g, policy, o), cached = map_obstacles(cells, ignore);
+    ASSERT_EQ(direct.objects.size(), cached.objects.size());
+    EXPECT_EQ(direct.occupied_cells, cached.occupied_cells);
+    EXPECT_EQ(direct.unknown_cells, cached.unknown_cells);
+    for (std::size_t k = 0; k < direct.objects.size(); ++k) {
+      EXPECT_EQ(direct.objects[k].name, cached.objects[k].name);
+      EXPECT_EQ(direct.objects[k].shape.vertices, cached.objects[k].shape.vertices);
+    }
+  }
+  // The boxes do leave cells out (else the comparison above proves little).
+  EXPECT_LT(map_obstacles(cells, {a}).occupied_cells, map_obstacles(cells).occupied_cells);
+  EXPECT_LT(map_obstacles(cells, {b}).unknown_cells, map_obstacles(cells).unknown_cells);
+  EXPECT_LT(map_obstacles(cells).unknown_cells, 20u * 15 * 5);  // the swept box freed some
+}
+
 TEST(MapObstacles, CheckerSeesTheMergedCellsAndNamesMapSpace) {
   auto c = std::make_shared<CollisionChecker>(RobotModel::load(default_robot_urdf()));
   const JointVector q{0.0, -0.5, 1.3, -0.3, 1.5708, 0.0};

@@ -10,7 +10,9 @@ namespace bcse {
 
 /// The map other stages read. Implemented by a mapping backend (TSDF, OctoMap).
 /// Cell states: occupied where observed and within one voxel of a surface,
-/// free where observed and farther, unknown otherwise.
+/// free where observed and farther, unknown otherwise. The const queries may be
+/// called from several threads at once (a grasp generator renders its virtual
+/// views in parallel).
 class BCSE_API Map {
  public:
   using Cell = bcse::Cell;

@@ -11,9 +11,11 @@ if(NOT PCL_FOUND)
 endif()
 # TBB: the sampler checks its poses in parallel (verdicts merged in order).
 find_package(TBB REQUIRED)
+# zlib: the episode picture's PNG deflate at its fastest level (picture.cpp).
+find_package(ZLIB REQUIRED)
 bcse_add_plugin(bcse_grasp_antipodal
   SOURCES plugin.cpp antipodal.cpp fine_map.cpp sampler.cpp search_map_clearance.cpp picture.cpp
-  LIBRARIES bcse_robot TBB::tbb)
+  LIBRARIES bcse_robot TBB::tbb ZLIB::ZLIB)
 # PCL's headers and libraries only for the file that uses them.
 # (as system headers, and never /usr/include itself, which would break #include_next).
 set(pcl_flags)

@@ -2,6 +2,27 @@
 // target surface, candidates coloured by score and the chosen grasp.
 #include "antipodal.hpp"
 
+#include <zlib.h>
+
+#include <cstdlib>
+
+namespace {
+// stb's own deflate took about 13 ms per 400x400 picture, inside the grasp stage;
+// zlib at its fastest level writes the same pixels in a fraction of that.
+// stb frees the buffer with free().
+unsigned char* zlib_fast(unsigned char* data, int len, int* out_len, int /*quality*/) {
+  uLongf n = compressBound(static_cast<uLong>(len));
+  auto* out = static_cast<unsigned char*>(std::malloc(n));
+  if (!out || compress2(out, &n, data, static_cast<uLong>(len), Z_BEST_SPEED) != Z_OK) {
+    std::free(out);
+    return nullptr;
+  }
+  *out_len = static_cast<int>(n);
+  return out;
+}
+}  // namespace
+
+#define STBIW_ZLIB_COMPRESS zlib_fast
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_STATIC
 #include <stb/stb_image_write.h>

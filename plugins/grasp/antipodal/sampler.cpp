@@ -210,15 +210,29 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
   k.min_depth = 0.01;
   k.max_depth = o.view_distance + 2 * o.crop_radius;
   const bool use_fine = geo.fine && geo.fine->frames() > 0 && geo.fine->contains(p_star);
-  for (int v = 0; v < o.virtual_views; ++v) {
+  // The views' depth is rendered on both cores (pure ray marches, no shared
+  // state); PCL's part stays on this thread, in view order (PCL enters OpenMP
+  // regions, whose per-thread pools outlive TBB's workers).
+  const std::size_t n_views = static_cast<std::size_t>(std::max(0, o.virtual_views));
+  std::vector<Vec3> eyes(n_views);
+  std::vector<Pose> poses(n_views);
+  std::vector<DepthImage> depths(n_views);
+  for (std::size_t v = 0; v < n_views; ++v) {
     Vec3 dir(0, 0, 1);
     if (v > 0) {
-      const double az = 2 * std::numbers::pi * (v - 1) / std::max(1, o.virtual_views - 1), el = 50 * kDeg;
+      const double az = 2 * std::numbers::pi * double(v - 1) / std::max(1, o.virtual_views - 1), el = 50 * kDeg;
       dir = Vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
     }
-    const Vec3 eye = p_star + o.view_distance * dir;
-    const Pose T = robot::camera_look_at(eye, p_star);
-    const DepthImage d = use_fine ? geo.fine->render_depth(k, T) : geo.map.render_depth(k, T);
+    eyes[v] = p_star + o.view_distance * dir;
+    poses[v] = robot::camera_look_at(eyes[v], p_star);
+  }
+  tbb::parallel_for(std::size_t(0), n_views, [&](std::size_t v) {
+    depths[v] = use_fine ? geo.fine->render_depth(k, poses[v]) : geo.map.render_depth(k, poses[v]);
+  });
+  for (std::size_t v = 0; v < n_views; ++v) {
+    const Vec3& eye = eyes[v];
+    const Pose& T = poses[v];
+    const DepthImage& d = depths[v];
     pcl::PointCloud<pcl::PointXYZ>::Ptr pts(new pcl::PointCloud<pcl::PointXYZ>);
     for (int y = 0; y < d.height; ++y)
       for (int x = 0; x < d.width; ++x) {
@@ -243,7 +257,7 @@ SampleResult sample_grasps(const LocalGeometry& geo, const Vec3& p_star, const O
       pn.x = (*pts)[i].x, pn.y = (*pts)[i].y, pn.z = (*pts)[i].z;
       pn.normal_x = n.normal_x, pn.normal_y = n.normal_y, pn.normal_z = n.normal_z;
       pooled->push_back(pn);
-      view_of.push_back(v);
+      view_of.push_back(int(v));
     }
   }
   const auto P = [&](std::size_t i) { return Vec3((*pooled)[i].x, (*pooled)[i].y, (*pooled)[i].z); };

@@ -159,15 +159,20 @@ void SimRobotDriver::use_planning_scene(const Map* map, const std::vector<Orient
   if (ignore.empty() && planning_key_ && *planning_key_ == key) return;  // cached by map revision
   robot::CollisionScene scene = known_;
   if (map) {
-    const CollisionPolicy policy{map->bounds(), unknown_blocks_arm_};
-    robot::MapObstacleOptions o;
-    // A cell the arm's boxes (with the safety distance) touch was swept, not only one whose centre they hold.
-    const double grow = 2 * (checker_options_.padding + map->voxel_size());
-    o.known_free = swept_;
-    for (auto& b : o.known_free) b.extents.array() += grow;
-    o.ignore = ignore;
-    o.rest_overhang = rest_overhang_;
-    auto obstacles = robot::map_obstacles(map->grid(), policy, o);
+    // The map's blocking cells, once per revision: every grasp checked against it
+    // differs only in the cells between its fingers.
+    const PlanningKey cells_key{map, map->revision(), swept_.size(), false};
+    if (!map_cells_ || map_cells_->first != cells_key) {
+      const CollisionPolicy policy{map->bounds(), unknown_blocks_arm_};
+      robot::MapObstacleOptions o;
+      // A cell the arm's boxes (with the safety distance) touch was swept, not only one whose centre they hold.
+      const double grow = 2 * (checker_options_.padding + map->voxel_size());
+      o.known_free = swept_;
+      for (auto& b : o.known_free) b.extents.array() += grow;
+      o.rest_overhang = rest_overhang_;
+      map_cells_.emplace(cells_key, robot::map_obstacle_cells(map->grid(), policy, o));
+    }
+    auto obstacles = robot::map_obstacles(map_cells_->second, ignore);
     scene.insert(scene.end(), obstacles.objects.begin(), obstacles.objects.end());
   }
   checker_->set_scene(scene);
@@ -298,6 +303,7 @@ void SimRobotDriver::reset(const EpisodeSpec& episode, Context&) {
     }
   }
   planning_key_.reset();
+  map_cells_.reset();
   swept_.clear();
   last_swept_.clear();
   stopped_ = false;

@@ -144,6 +144,7 @@ class SimRobotDriver final : public RobotDriver {
     bool operator==(const PlanningKey&) const = default;
   };
   std::optional<PlanningKey> planning_key_;
+  std::optional<std::pair<PlanningKey, robot::MapObstacleCells>> map_cells_;  ///< the map's blocking cells, by revision
   std::vector<OrientedBox3> swept_;  ///< link boxes the arm has occupied this episode
   JointVector last_swept_;
   bool stopped_ = false;             ///< protective stop after an unexpected contact

@@ -6,6 +6,7 @@
 #include <bcse/robot/collision_object.hpp>
 #include <bcse/voxel_grid.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -38,7 +39,19 @@ struct MapObstacleOptions {
   double rest_overhang = -1;
 };
 
-
 MapObstacles map_obstacles(const VoxelGrid& grid, const CollisionPolicy& policy, const MapObstacleOptions& options = {});
+
+/// The cells `map_obstacles` keeps before it applies `options.ignore`, in lattice
+/// order. A planner that checks many grasps against one map computes them once
+/// per map revision and applies each grasp's `ignore` boxes to them: the result is
+/// the same objects, cell for cell, as `map_obstacles` with those boxes.
+struct MapObstacleCells {
+  VoxelLattice lattice;
+  bool unknown_blocks_arm = false;
+  std::vector<std::int64_t> occupied, unknown;  ///< cell indices
+};
+MapObstacleCells map_obstacle_cells(const VoxelGrid& grid, const CollisionPolicy& policy,
+                                    const MapObstacleOptions& options = {});  ///< `options.ignore` is not applied
+MapObstacles map_obstacles(const MapObstacleCells& cells, const std::vector<OrientedBox3>& ignore = {});
 
 }  // namespace bcse::robot
